@@ -1,0 +1,10 @@
+#pragma once
+// One function per subcommand; each returns the process exit status.
+#include <string>
+#include <vector>
+
+namespace porter::cli {
+
+int runInfo(const std::vector<std::string>& args);
+
+}  // namespace porter::cli

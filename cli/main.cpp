@@ -1,0 +1,48 @@
+// porter: the headless command line (batch runs, benchmarks, export).
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: porter <command> [options]\n"
+         "\n"
+         "commands:\n"
+         "  info SCENE [--json]     polygons, reduced DOFs and characters of a scene\n"
+         "  version                 print the version\n"
+         "  help                    this text\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+    usage(args.empty() ? std::cerr : std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  try {
+    if (cmd == "version" || cmd == "--version") {
+      std::cout << "porter " << PORTER_VERSION << "\n";
+      return 0;
+    }
+    if (cmd == "info") return porter::cli::runInfo(args);
+    std::cerr << "porter: unknown command '" << cmd << "'\n\n";
+    usage(std::cerr);
+    return 2;
+  } catch (const porter::Error& e) {
+    std::cerr << "porter " << cmd << ": " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "porter " << cmd << ": internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,49 @@
+#pragma once
+// The two kinds of character of §4.1: the walking mannequin and the mobile manipulator. A character is a Model
+// plus what the planner and the animation need to know about it, read from a data file in data/characters/.
+#include <string>
+#include <vector>
+
+#include "core/model.hpp"
+
+namespace porter {
+
+enum class CharacterKind { Mannequin, Robot };
+const char* characterKindName(CharacterKind k);
+
+/// One arm (grasp chain): its joints from shoulder to wrist, the frame that holds the object, and the
+/// spherical-shell approximation of its reachable workspace (§3.1.3, §4.3).
+struct Arm {
+  std::string name;             ///< "left", "right" (mannequin) or "arm" (robot)
+  std::vector<int> joints;      ///< joint indices, shoulder first
+  int effector = -1;            ///< frame index of the hand / gripper grasp frame
+  Vec3 shoulderInBase = Vec3::Zero();  ///< shell centre in the planar base frame at the rest pose
+  double minReach = 0, maxReach = 0;   ///< shell radii, metres
+  Vec3 coneAxis = Vec3::UnitX();       ///< in the base frame
+  double coneHalfAngle = kPi / 2;      ///< radians
+};
+
+struct Character {
+  std::string name;   ///< type name from the data file ("mannequin", "mobile_manipulator")
+  CharacterKind kind = CharacterKind::Mannequin;
+  double height = 0;  ///< metres (mannequin stature; robot overall height)
+  Model model;
+  VecX rest;          ///< standing / home configuration (root at the origin of the base frame)
+  /// Bounding volume of the locomotion DOFs used by stage I (§5.1), in the planar base frame (z from the floor).
+  Shape locomotionBound;
+  std::vector<Arm> arms;
+  double turningRadius = 0;  ///< Reeds–Shepp minimal turning radius (robots), metres
+  std::string sourceFile;
+
+  /// Height of the root joint above the floor at rest.
+  double rootHeight() const;
+};
+
+/// Loads a character data file; a mannequin is scaled uniformly to `height` (0 keeps the file's height).
+/// Throws porter::Error with the file and JSON path on a bad file.
+Character loadCharacter(const std::string& path, double height = 0);
+
+/// Loads a built-in character by type name ("mannequin", "mobile_manipulator") from the data directory.
+Character loadBuiltinCharacter(const std::string& type, double height = 0);
+
+}  // namespace porter

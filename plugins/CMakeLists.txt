@@ -1,0 +1,1 @@
+# Run-time plugins (OMPL planners, URDF characters) land here; see issue "Plugins".

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs every Debian package Porter needs. Idempotent: does nothing when all are present.
+set -euo pipefail
+PACKAGES=(
+  cmake g++ make ninja-build ccache pkg-config git python3
+  libeigen3-dev libbullet-dev libassimp-dev nlohmann-json3-dev libqhull-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  qt6-base-dev libqt6opengl6-dev libopenscenegraph-dev libgl-dev libegl-dev
+  xvfb xauth fonts-dejavu-core
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "porter setup: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(unit)
+add_subdirectory(integration)
+if(PORTER_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,1 @@
+# Command-line integration tests: run the real `porter` binary on the shipped scenes.

@@ -1,0 +1,24 @@
+# One executable per module; one test file per feature. Add one line per new test file.
+add_executable(porter_unit_core
+  test_math.cpp
+  test_joint.cpp
+  test_kinematics.cpp
+  test_character.cpp
+)
+target_link_libraries(porter_unit_core PRIVATE porter_core GTest::gtest_main)
+target_compile_definitions(porter_unit_core PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
+gtest_discover_tests(porter_unit_core DISCOVERY_MODE PRE_TEST)
+
+add_executable(porter_unit_planner
+  test_planner_module.cpp
+)
+target_link_libraries(porter_unit_planner PRIVATE porter_planner GTest::gtest_main)
+target_compile_definitions(porter_unit_planner PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
+gtest_discover_tests(porter_unit_planner DISCOVERY_MODE PRE_TEST)
+
+add_executable(porter_unit_animation
+  test_animation_module.cpp
+)
+target_link_libraries(porter_unit_animation PRIVATE porter_animation GTest::gtest_main)
+target_compile_definitions(porter_unit_animation PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
+gtest_discover_tests(porter_unit_animation DISCOVERY_MODE PRE_TEST)
