@@ -1,0 +1,46 @@
+// Basic PRM (Kavraki et al. 1996): every valid sample is kept and linked to its nearest neighbours.
+#include "planner/planner.hpp"
+
+namespace porter::planner {
+
+namespace {
+
+class BasicPrm final : public Planner {
+public:
+  using Planner::Planner;
+  std::string name() const override { return "prm"; }
+
+  bool step() override {
+    ++stats_.iterations;
+    if (roadmap_.numNodes() >= options_.maxNodes) return false;
+    VecX q;
+    if (!sampleValid(q)) {
+      ++stats_.consecutiveFailures;
+      return true;
+    }
+    const std::vector<int> near = nearest(q, options_.neighbours);
+    const int n = roadmap_.addNode(q, NodeKind::Guard);
+    bool joinedNew = near.empty();
+    for (int i : near) {
+      // Same-component links add cycles only; skip them to save checks.
+      if (roadmap_.component(i) == roadmap_.component(n)) continue;
+      if (connectable(q, roadmap_.node(i).q)) {
+        roadmap_.addEdge(n, i, space_.pathLength(q, roadmap_.node(i).q));
+      }
+    }
+    // A node that merged nothing and saw nothing is a "failure" only for the stop criterion's sake when it
+    // connected to an existing component (the region was already covered).
+    for (int i : near)
+      if (roadmap_.component(i) == roadmap_.component(n)) joinedNew = false;
+    stats_.consecutiveFailures = joinedNew ? 0 : stats_.consecutiveFailures + 1;
+    return stats_.consecutiveFailures < options_.maxFailures;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> makeBasicPrm(Space& s, std::uint64_t seed, const PlannerOptions& o) {
+  return std::make_unique<BasicPrm>(s, seed, o);
+}
+
+}  // namespace porter::planner

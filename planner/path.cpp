@@ -1,0 +1,120 @@
+#include "planner/path.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace porter::planner {
+
+double Path::length(const Space& space) const {
+  double L = 0;
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) L += space.pathLength(waypoints[i], waypoints[i + 1]);
+  return L;
+}
+
+namespace {
+
+// Locates arc length s: the segment index and the fraction along it.
+std::pair<int, double> locate(const Space& space, const std::vector<VecX>& w, double s) {
+  const int n = static_cast<int>(w.size()) - 1;
+  for (int i = 0; i < n; ++i) {
+    const double li = space.pathLength(w[i], w[i + 1]);
+    if (s <= li || i == n - 1) return {i, li > 0 ? std::clamp(s / li, 0.0, 1.0) : 1.0};
+    s -= li;
+  }
+  return {0, 0.0};
+}
+
+}  // namespace
+
+VecX Path::at(const Space& space, double s) const {
+  if (waypoints.size() == 1) return waypoints[0];
+  const auto [i, t] = locate(space, waypoints, std::max(0.0, s));
+  return space.interpolate(waypoints[i], waypoints[i + 1], t);
+}
+
+Path shortcut(Space& space, const Path& path, Rng& rng, int iterations) {
+  Path p = path;
+  for (int it = 0; it < iterations && p.waypoints.size() > 2; ++it) {
+    const double L = p.length(space);
+    double s1 = rng.uniform(0, L), s2 = rng.uniform(0, L);
+    if (s1 > s2) std::swap(s1, s2);
+    if (s2 - s1 < 1e-6 * L) continue;
+    const auto [i, ti] = locate(space, p.waypoints, s1);
+    const auto [j, tj] = locate(space, p.waypoints, s2);
+    if (i == j) continue;  // a single local path can't be shortened by itself
+    const VecX a = space.interpolate(p.waypoints[i], p.waypoints[i + 1], ti);
+    const VecX b = space.interpolate(p.waypoints[j], p.waypoints[j + 1], tj);
+    // Sub-segments of a local path are not local paths of the steering method (Bezier, Reeds–Shepp), so the
+    // cut points become waypoints joined by new local paths, each checked.
+    const VecX& ei = p.waypoints[i];
+    const VecX& ej1 = p.waypoints[j + 1];
+    double oldLen = 0;
+    {
+      Path old;
+      old.waypoints.assign(p.waypoints.begin() + i, p.waypoints.begin() + j + 2);
+      oldLen = old.length(space);
+    }
+    const double newLen = space.pathLength(ei, a) + space.pathLength(a, b) + space.pathLength(b, ej1);
+    if (newLen >= oldLen - 1e-9) continue;
+    if (!space.isValid(a) || !space.isValid(b)) continue;
+    if (!space.checkMotion(ei, a) || !space.checkMotion(a, b) || !space.checkMotion(b, ej1)) continue;
+    std::vector<VecX> w(p.waypoints.begin(), p.waypoints.begin() + i + 1);
+    w.push_back(a);
+    w.push_back(b);
+    w.insert(w.end(), p.waypoints.begin() + j + 1, p.waypoints.end());
+    p.waypoints = std::move(w);
+  }
+  return p;
+}
+
+double trapezoidDuration(double L, double v, double a) {
+  if (L <= 0) return 0;
+  const double dAcc = v * v / a;  // accelerate then decelerate at full speed
+  if (L >= dAcc) return L / v + v / a;
+  return 2 * std::sqrt(L / a);
+}
+
+double trapezoidArc(double t, double L, double v, double a) {
+  const double T = trapezoidDuration(L, v, a);
+  if (t <= 0) return 0;
+  if (t >= T) return L;
+  const double vPeak = std::min(v, std::sqrt(L * a));
+  const double tAcc = vPeak / a;
+  if (t < tAcc) return 0.5 * a * t * t;
+  const double sAcc = 0.5 * a * tAcc * tAcc;
+  const double tCruise = T - 2 * tAcc;
+  if (t < tAcc + tCruise) return sAcc + vPeak * (t - tAcc);
+  const double td = T - t;
+  return L - 0.5 * a * td * td;
+}
+
+Trajectory sampleTrajectory(const Space& space, const Path& path, double vMax, double aMax, double fps) {
+  if (!(vMax > 0) || !(aMax > 0) || !(fps > 0)) throw Error("SAMPLING needs v_max, a_max and fps > 0");
+  if (path.waypoints.empty()) throw Error("SAMPLING needs a path with at least one waypoint");
+  Trajectory tr;
+  tr.vMax = vMax;
+  tr.aMax = aMax;
+  tr.fps = fps;
+  tr.length = path.length(space);
+  tr.duration = trapezoidDuration(tr.length, vMax, aMax);
+  const long n = static_cast<long>(std::floor(tr.duration * fps + 1e-9)) + 1;
+  for (long k = 0; k < n; ++k) tr.times.push_back(k / fps);
+  if (tr.times.back() < tr.duration - 1e-9) tr.times.push_back(tr.duration);
+  for (double t : tr.times) {
+    const double s = trapezoidArc(t, tr.length, vMax, aMax);
+    tr.arc.push_back(s);
+    if (path.waypoints.size() == 1) {
+      tr.frames.push_back(path.waypoints[0]);
+      tr.segment.push_back(0);
+      continue;
+    }
+    const auto [i, f] = locate(space, path.waypoints, s);
+    tr.frames.push_back(space.interpolate(path.waypoints[i], path.waypoints[i + 1], f));
+    tr.segment.push_back(i);
+  }
+  return tr;
+}
+
+}  // namespace porter::planner

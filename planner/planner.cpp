@@ -1,0 +1,162 @@
+#include "planner/planner.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include "core/error.hpp"
+
+namespace porter::planner {
+
+Planner::Planner(Space& space, std::uint64_t seed, PlannerOptions options)
+    : space_(space), rng_(seed), options_(options) {}
+
+void Planner::learn(const StopFn& stop, const std::function<void(double)>& progressFn) {
+  while (!(stop && stop())) {
+    const bool more = step();
+    stats_.collisionChecks = space_.collisionChecks();
+    if (progressFn) progressFn(progress());
+    if (!more) break;
+  }
+}
+
+double Planner::progress() const {
+  return std::min(1.0, static_cast<double>(stats_.consecutiveFailures) / std::max(1, options_.maxFailures));
+}
+
+bool Planner::connectable(const VecX& a, const VecX& b) {
+  if (!space_.checkMotion(a, b)) return false;
+  return space_.symmetric() || space_.checkMotion(b, a);
+}
+
+std::vector<int> Planner::nearest(const VecX& q, int k) const {
+  std::vector<std::pair<double, int>> d;
+  d.reserve(roadmap_.numNodes());
+  for (int i = 0; i < roadmap_.numNodes(); ++i) {
+    if (roadmap_.node(i).kind == NodeKind::Query) continue;
+    d.push_back({space_.distance(q, roadmap_.node(i).q), i});
+  }
+  const std::size_t n = k < 0 ? d.size() : std::min<std::size_t>(d.size(), k);
+  std::partial_sort(d.begin(), d.begin() + n, d.end());
+  std::vector<int> r(n);
+  for (std::size_t i = 0; i < n; ++i) r[i] = d[i].second;
+  return r;
+}
+
+bool Planner::sampleValid(VecX& q, int attempts) {
+  for (int i = 0; i < attempts; ++i) {
+    q = space_.sample(rng_);
+    if (space_.isValid(q)) return true;
+  }
+  return false;
+}
+
+QueryResult Planner::query(const VecX& start, const VecX& goal, const StopFn& stop) {
+  QueryResult r;
+  if (!space_.isValid(start)) {
+    r.reason = "the start configuration is not valid (collision or constraint)";
+    return r;
+  }
+  if (!space_.isValid(goal)) {
+    r.reason = "the goal configuration is not valid (collision or constraint)";
+    return r;
+  }
+  roadmap_.removeQueryNodes();
+  const int s = roadmap_.addNode(start, NodeKind::Query);
+  const int g = roadmap_.addNode(goal, NodeKind::Query);
+  if (connectable(start, goal)) roadmap_.addEdge(s, g, space_.pathLength(start, goal));
+  // Connect each query node to its nearest nodes: a few tries per component, none once joined to it.
+  auto link = [&](int qn) {
+    std::map<int, int> tries;
+    int attempts = 0;
+    for (int i : nearest(roadmap_.node(qn).q, -1)) {
+      if (attempts >= options_.queryNeighbours) break;
+      const int c = roadmap_.component(i);
+      if (roadmap_.component(qn) == c || tries[c] >= 3) continue;
+      ++tries[c];
+      ++attempts;
+      if (connectable(roadmap_.node(qn).q, roadmap_.node(i).q))
+        roadmap_.addEdge(qn, i, space_.pathLength(roadmap_.node(qn).q, roadmap_.node(i).q));
+    }
+  };
+  link(s);
+  link(g);
+  long extra = 0;
+  while (roadmap_.component(s) != roadmap_.component(g)) {
+    if ((stop && stop()) || extra >= options_.maxQueryIterations) {
+      r.reason = stop && stop() ? "stopped before start and goal were connected"
+                                : "start and goal are not connected: the roadmap found no way between them";
+      return r;
+    }
+    // Learn more, then retry linking the query nodes to what was added.
+    const int before = roadmap_.numNodes();
+    step();
+    ++extra;
+    for (int i = before; i < roadmap_.numNodes(); ++i) {
+      for (int qn : {s, g}) {
+        if (roadmap_.component(qn) == roadmap_.component(i)) continue;
+        if (connectable(roadmap_.node(qn).q, roadmap_.node(i).q))
+          roadmap_.addEdge(qn, i, space_.pathLength(roadmap_.node(qn).q, roadmap_.node(i).q));
+      }
+    }
+  }
+  stats_.collisionChecks = space_.collisionChecks();
+  const auto path = roadmap_.shortestPath(s, g, [&](int n) { return space_.distance(roadmap_.node(n).q, goal); });
+  if (!path) {
+    r.reason = "no path in the roadmap";
+    return r;
+  }
+  r.success = true;
+  r.nodes = *path;
+  for (int n : *path) r.waypoints.push_back(roadmap_.node(n).q);
+  return r;
+}
+
+namespace {
+
+std::map<std::string, PlannerFactory>& registry() {
+  static std::map<std::string, PlannerFactory> r;
+  return r;
+}
+
+}  // namespace
+
+// Defined in one file per planner.
+std::unique_ptr<Planner> makeVisibilityPrm(Space&, std::uint64_t, const PlannerOptions&);
+std::unique_ptr<Planner> makeBasicPrm(Space&, std::uint64_t, const PlannerOptions&);
+std::unique_ptr<Planner> makeRrtConnect(Space&, std::uint64_t, const PlannerOptions&);
+
+static void registerBuiltins() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  registry().emplace("visprm", makeVisibilityPrm);
+  registry().emplace("prm", makeBasicPrm);
+  registry().emplace("rrtconnect", makeRrtConnect);
+}
+
+void registerPlanner(const std::string& name, PlannerFactory factory) {
+  registerBuiltins();
+  registry()[name] = std::move(factory);
+}
+
+std::vector<std::string> plannerNames() {
+  registerBuiltins();
+  std::vector<std::string> r;
+  for (const auto& [n, f] : registry()) r.push_back(n);
+  return r;
+}
+
+std::unique_ptr<Planner> makePlanner(const std::string& name, Space& space, std::uint64_t seed,
+                                     const PlannerOptions& options) {
+  registerBuiltins();
+  auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
+    throw Error("unknown planner '" + name + "' (known: " + known + ")");
+  }
+  return it->second(space, seed, options);
+}
+
+}  // namespace porter::planner

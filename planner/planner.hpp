@@ -1,0 +1,87 @@
+#pragma once
+// Roadmap planners: stepwise and interruptible (solve over step()), with learning and query apart (§3.1.2).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/roadmap.hpp"
+#include "planner/space.hpp"
+
+namespace porter::planner {
+
+/// Returns true when the caller wants the work to stop (cancel button, time budget).
+using StopFn = std::function<bool()>;
+
+struct PlannerOptions {
+  /// Visibility PRM: stop learning after this many consecutive samples that added nothing; the fraction of the
+  /// free space the roadmap sees is then about 1 - 1/maxFailures (Siméon et al. 2000).
+  int maxFailures = 60;
+  int maxNodes = 5000;          ///< hard cap on roadmap nodes
+  int neighbours = 10;          ///< basic PRM: nearest nodes tried for each new node
+  double rrtStep = 0.5;         ///< RRT-Connect: extension step, in the space's distance
+  int queryNeighbours = 12;     ///< nearest roadmap nodes tried when connecting a query configuration
+  int maxQueryIterations = 20000;  ///< learning steps a query may add before it gives up
+};
+
+struct PlannerStats {
+  long iterations = 0;
+  int consecutiveFailures = 0;
+  std::uint64_t collisionChecks = 0;
+};
+
+struct QueryResult {
+  bool success = false;
+  std::string reason;              ///< why it failed
+  std::vector<VecX> waypoints;     ///< start, roadmap nodes..., goal
+  std::vector<int> nodes;          ///< the roadmap nodes of the path (for failure recovery)
+};
+
+class Planner {
+public:
+  Planner(Space& space, std::uint64_t seed, PlannerOptions options);
+  virtual ~Planner() = default;
+
+  virtual std::string name() const = 0;
+  /// One learning iteration; false once learning has converged (nothing more to do).
+  virtual bool step() = 0;
+
+  /// Learns until converged or stop() is true. progress(fraction in [0,1]) is called after each step.
+  void learn(const StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
+  /// Learning progress in [0, 1].
+  virtual double progress() const;
+  /// Connects start and goal to the roadmap and searches it (A*); learns more while they are not connected.
+  virtual QueryResult query(const VecX& start, const VecX& goal, const StopFn& stop = nullptr);
+
+  Roadmap& roadmap() { return roadmap_; }
+  const Roadmap& roadmap() const { return roadmap_; }
+  void setRoadmap(Roadmap r) { roadmap_ = std::move(r); }
+  const PlannerStats& stats() const { return stats_; }
+  Space& space() { return space_; }
+
+protected:
+  /// Valid local path between two configurations in the direction needed (both ways when not symmetric).
+  bool connectable(const VecX& a, const VecX& b);
+  /// Indices of roadmap nodes sorted by distance to q (the first `k`; all when k < 0).
+  std::vector<int> nearest(const VecX& q, int k) const;
+  /// Draws samples until a valid one (bounded); false when none was found.
+  bool sampleValid(VecX& q, int attempts = 1000);
+
+  Space& space_;
+  Rng rng_;
+  PlannerOptions options_;
+  Roadmap roadmap_;
+  PlannerStats stats_;
+};
+
+/// Creates a planner by name: "visprm" (default of the paper), "prm", "rrtconnect", or a plugin's name.
+std::unique_ptr<Planner> makePlanner(const std::string& name, Space& space, std::uint64_t seed,
+                                     const PlannerOptions& options = {});
+/// Names of every registered planner.
+std::vector<std::string> plannerNames();
+
+using PlannerFactory = std::function<std::unique_ptr<Planner>(Space&, std::uint64_t, const PlannerOptions&)>;
+/// Registers a planner (plugins call this); a name already taken is replaced.
+void registerPlanner(const std::string& name, PlannerFactory factory);
+
+}  // namespace porter::planner

@@ -1,0 +1,185 @@
+#include "planner/roadmap.hpp"
+
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <queue>
+
+#include "core/error.hpp"
+#include "core/json_reader.hpp"
+
+namespace porter::planner {
+
+int Roadmap::addNode(const VecX& q, NodeKind kind) {
+  nodes_.push_back({q, kind});
+  adjacency_.emplace_back();
+  parent_.push_back(numNodes() - 1);
+  return numNodes() - 1;
+}
+
+int Roadmap::find(int i) const {
+  if (componentsStale_) rebuildComponents();
+  while (parent_[i] != i) {
+    parent_[i] = parent_[parent_[i]];
+    i = parent_[i];
+  }
+  return i;
+}
+
+int Roadmap::addEdge(int a, int b, double cost) {
+  edges_.push_back({a, b, cost, false});
+  const int e = static_cast<int>(edges_.size()) - 1;
+  adjacency_.at(a).push_back(e);
+  adjacency_.at(b).push_back(e);
+  const int ra = find(a), rb = find(b);
+  if (ra != rb) parent_[ra] = rb;
+  return e;
+}
+
+bool Roadmap::removeEdge(int a, int b) {
+  for (int e : adjacency_.at(a)) {
+    RoadmapEdge& ed = edges_[e];
+    if ((ed.a == a && ed.b == b) || (ed.a == b && ed.b == a)) {
+      ed.removed = true;
+      auto drop = [&](int n) { std::erase(adjacency_[n], e); };
+      drop(a);
+      drop(b);
+      componentsStale_ = true;  // a removal can split a component
+      return true;
+    }
+  }
+  return false;
+}
+
+void Roadmap::rebuildComponents() const {
+  componentsStale_ = false;
+  for (int i = 0; i < numNodes(); ++i) parent_[i] = i;
+  for (const RoadmapEdge& e : edges_) {
+    if (e.removed) continue;
+    const int ra = find(e.a), rb = find(e.b);
+    if (ra != rb) parent_[ra] = rb;
+  }
+}
+
+int Roadmap::numEdges() const {
+  int n = 0;
+  for (const RoadmapEdge& e : edges_) n += !e.removed;
+  return n;
+}
+
+int Roadmap::count(NodeKind kind) const {
+  int n = 0;
+  for (const RoadmapNode& nd : nodes_) n += nd.kind == kind;
+  return n;
+}
+
+int Roadmap::component(int i) const { return find(i); }
+
+int Roadmap::numComponents() const {
+  int n = 0;
+  for (int i = 0; i < numNodes(); ++i) n += find(i) == i;
+  return n;
+}
+
+std::optional<std::vector<int>> Roadmap::shortestPath(int a, int b, const std::function<double(int)>& h) const {
+  if (component(a) != component(b)) return std::nullopt;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(numNodes(), inf);
+  std::vector<int> from(numNodes(), -1);
+  std::vector<char> closed(numNodes(), 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  g[a] = 0;
+  open.push({h ? h(a) : 0.0, a});
+  while (!open.empty()) {
+    const int n = open.top().second;
+    open.pop();
+    if (closed[n]) continue;
+    closed[n] = 1;
+    if (n == b) break;
+    for (int e : adjacency_[n]) {
+      const RoadmapEdge& ed = edges_[e];
+      const int m = ed.a == n ? ed.b : ed.a;
+      const double gm = g[n] + ed.cost;
+      if (gm < g[m]) {
+        g[m] = gm;
+        from[m] = n;
+        open.push({gm + (h ? h(m) : 0.0), m});
+      }
+    }
+  }
+  if (!closed[b]) return std::nullopt;
+  std::vector<int> path;
+  for (int n = b; n != -1; n = from[n]) path.insert(path.begin(), n);
+  return path;
+}
+
+void Roadmap::removeQueryNodes() {
+  // Query nodes are always the last ones added.
+  int keep = numNodes();
+  while (keep > 0 && nodes_[keep - 1].kind == NodeKind::Query) --keep;
+  if (keep == numNodes()) return;
+  std::vector<RoadmapEdge> edges;
+  for (const RoadmapEdge& e : edges_)
+    if (e.a < keep && e.b < keep) edges.push_back(e);
+  nodes_.resize(keep);
+  edges_.clear();
+  adjacency_.assign(keep, {});
+  parent_.resize(keep);
+  for (int i = 0; i < keep; ++i) parent_[i] = i;
+  componentsStale_ = false;
+  for (const RoadmapEdge& e : edges) {
+    if (e.removed) continue;
+    addEdge(e.a, e.b, e.cost);
+  }
+}
+
+void Roadmap::save(const std::string& path, const std::string& fingerprint) const {
+  nlohmann::json j;
+  j["format"] = "porter-roadmap-1";
+  j["fingerprint"] = fingerprint;
+  auto& nodes = j["nodes"] = nlohmann::json::array();
+  for (const RoadmapNode& n : nodes_) {
+    if (n.kind == NodeKind::Query) continue;
+    nodes.push_back({{"kind", n.kind == NodeKind::Guard ? "guard" : "connector"},
+                     {"q", std::vector<double>(n.q.data(), n.q.data() + n.q.size())}});
+  }
+  auto& edges = j["edges"] = nlohmann::json::array();
+  for (const RoadmapEdge& e : edges_)
+    if (!e.removed && nodes_[e.a].kind != NodeKind::Query && nodes_[e.b].kind != NodeKind::Query)
+      edges.push_back({e.a, e.b, e.cost});
+  std::ofstream out(path);
+  if (!out) throw Error(path, "", "cannot write the roadmap file");
+  out << j.dump() << "\n";
+}
+
+Roadmap Roadmap::load(const std::string& path, const std::string& fingerprint) {
+  const nlohmann::json doc = JsonNode::parseFile(path);
+  const JsonNode root(doc, path);
+  if (root["format"].string() != "porter-roadmap-1") root["format"].fail("\"porter-roadmap-1\"");
+  const std::string fp = root["fingerprint"].string();
+  if (fp != fingerprint)
+    throw Error(path, "/fingerprint",
+                "this roadmap was made for '" + fp + "', not for '" + fingerprint + "'; learn a new one");
+  Roadmap r;
+  const JsonNode nodes = root["nodes"];
+  int dim = -1;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string kind = nodes[i]["kind"].string();
+    if (kind != "guard" && kind != "connector") nodes[i]["kind"].fail("\"guard\" or \"connector\"");
+    const VecX q = nodes[i]["q"].vector();
+    if (dim >= 0 && q.size() != dim) nodes[i]["q"].fail(std::to_string(dim) + " numbers");
+    dim = static_cast<int>(q.size());
+    r.addNode(q, kind == "guard" ? NodeKind::Guard : NodeKind::Connector);
+  }
+  const JsonNode edges = root["edges"];
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const int a = edges[i][0].integer(), b = edges[i][1].integer();
+    if (a < 0 || a >= r.numNodes() || b < 0 || b >= r.numNodes())
+      throw Error(path, edges[i].path(), "edge names a node that does not exist");
+    r.addEdge(a, b, edges[i][2].number());
+  }
+  return r;
+}
+
+}  // namespace porter::planner

@@ -1,0 +1,66 @@
+#pragma once
+// The roadmap of §3.1.1: configurations joined by valid local paths, kept across queries (§3.1.2).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/math.hpp"
+
+namespace porter::planner {
+
+enum class NodeKind { Guard, Connector, Query };
+
+struct RoadmapNode {
+  VecX q;
+  NodeKind kind = NodeKind::Guard;
+};
+
+struct RoadmapEdge {
+  int a = -1, b = -1;
+  double cost = 0;
+  bool removed = false;  ///< failure recovery (§5.4) removes edges without renumbering
+};
+
+class Roadmap {
+public:
+  int addNode(const VecX& q, NodeKind kind);
+  int addEdge(int a, int b, double cost);
+  /// Removes the edge joining a and b (either direction); false when there is none.
+  bool removeEdge(int a, int b);
+
+  int numNodes() const { return static_cast<int>(nodes_.size()); }
+  int numEdges() const;  ///< live edges
+  int count(NodeKind kind) const;
+  const RoadmapNode& node(int i) const { return nodes_.at(i); }
+  const std::vector<RoadmapNode>& nodes() const { return nodes_; }
+  const std::vector<RoadmapEdge>& edges() const { return edges_; }
+  /// Live edges leaving node i, as indices into edges().
+  const std::vector<int>& incident(int i) const { return adjacency_.at(i); }
+
+  /// Connected component of node i (ids are representatives; equal ids = same component).
+  int component(int i) const;
+  int numComponents() const;
+
+  /// Shortest path by A* with heuristic h(i) (must not overestimate); node indices from a to b, or nothing.
+  std::optional<std::vector<int>> shortestPath(int a, int b, const std::function<double(int)>& h = nullptr) const;
+
+  /// Drops query nodes and their edges (after a query, to keep the learned roadmap clean).
+  void removeQueryNodes();
+
+  /// Save and load. `fingerprint` names what the roadmap was built for (scene, planner, dimension); load refuses
+  /// a file made for another fingerprint with porter::Error.
+  void save(const std::string& path, const std::string& fingerprint) const;
+  static Roadmap load(const std::string& path, const std::string& fingerprint);
+
+private:
+  void rebuildComponents() const;
+  std::vector<RoadmapNode> nodes_;
+  std::vector<RoadmapEdge> edges_;
+  std::vector<std::vector<int>> adjacency_;
+  mutable std::vector<int> parent_;  ///< union-find over nodes
+  mutable bool componentsStale_ = false;
+  int find(int i) const;
+};
+
+}  // namespace porter::planner

@@ -1,0 +1,57 @@
+// Visibility PRM (Siméon, Laumond and Nissoux 2000; paper §3.1.1): a compact roadmap of guards, which see no
+// other guard, and connectors, which see guards of two or more components and join them.
+#include <algorithm>
+
+#include "planner/planner.hpp"
+
+namespace porter::planner {
+
+namespace {
+
+class VisibilityPrm final : public Planner {
+public:
+  using Planner::Planner;
+  std::string name() const override { return "visprm"; }
+
+  bool step() override {
+    ++stats_.iterations;
+    if (roadmap_.numNodes() >= options_.maxNodes) return false;
+    VecX q;
+    if (!sampleValid(q)) {
+      ++stats_.consecutiveFailures;
+      return true;
+    }
+    // For each component, the first guard (nearest first) that sees q.
+    std::vector<int> seenGuard;      // one guard per component that sees q
+    std::vector<int> seenComponent;
+    for (int i : nearest(q, -1)) {
+      const RoadmapNode& n = roadmap_.node(i);
+      if (n.kind != NodeKind::Guard) continue;
+      const int c = roadmap_.component(i);
+      if (std::find(seenComponent.begin(), seenComponent.end(), c) != seenComponent.end()) continue;
+      if (connectable(q, n.q)) {
+        seenGuard.push_back(i);
+        seenComponent.push_back(c);
+      }
+    }
+    if (seenGuard.empty()) {
+      roadmap_.addNode(q, NodeKind::Guard);  // sees nothing: a new guard
+      stats_.consecutiveFailures = 0;
+    } else if (seenGuard.size() >= 2) {
+      const int c = roadmap_.addNode(q, NodeKind::Connector);  // joins components
+      for (int g : seenGuard) roadmap_.addEdge(c, g, space_.pathLength(q, roadmap_.node(g).q));
+      stats_.consecutiveFailures = 0;
+    } else {
+      ++stats_.consecutiveFailures;  // seen by one component only: adds nothing
+    }
+    return stats_.consecutiveFailures < options_.maxFailures;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> makeVisibilityPrm(Space& s, std::uint64_t seed, const PlannerOptions& o) {
+  return std::make_unique<VisibilityPrm>(s, seed, o);
+}
+
+}  // namespace porter::planner
