@@ -1,5 +1,9 @@
 # porter_planner: stage I (reduced system, cooperative space, steering/, planners, trajectory). Depends on core.
 add_library(porter_planner
   planner_module.cpp
+  steering/local_path.cpp
+  steering/bezier_steering.cpp
+  steering/reeds_shepp.cpp
+  steering/straight_line.cpp
 )
 target_link_libraries(porter_planner PUBLIC porter_core)

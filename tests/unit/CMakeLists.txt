@@ -11,6 +11,9 @@ gtest_discover_tests(porter_unit_core DISCOVERY_MODE PRE_TEST)
 
 add_executable(porter_unit_planner
   test_planner_module.cpp
+  test_reeds_shepp.cpp
+  test_bezier_steering.cpp
+  test_straight_line.cpp
 )
 target_link_libraries(porter_unit_planner PRIVATE porter_planner GTest::gtest_main)
 target_compile_definitions(porter_unit_planner PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")

@@ -1,0 +1,193 @@
+#include "planner/steering/bezier_steering.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace porter::planner {
+
+namespace {
+
+// The arc-length table starts from uniform intervals in u and halves any interval on which 5-point
+// Gauss-Legendre disagrees with the sum over its halves by more than kLengthTolerance times the
+// control polygon's length: the speed |B'(u)| changes sharply in tight turns and has a kink at a cusp.
+constexpr int kTableIntervals = 16;
+constexpr double kLengthTolerance = 1e-13;
+constexpr int kMaxRefinement = 24;
+// Uniform samples in u when searching for the largest curvature.
+constexpr int kCurvatureSamples = 128;
+constexpr int kGoldenIterations = 60;
+constexpr int kNewtonIterations = 30;
+
+constexpr double kGaussNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                   0.9061798459386640};
+constexpr double kGaussWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                     0.4786286704993665, 0.2369268850561891};
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+}  // namespace
+
+BezierPath::BezierPath(const std::array<Vec2, 4>& controlPoints) : p_(controlPoints) {
+  const double tol = kLengthTolerance * polygonLength();
+  knots_ = {0.0};
+  cumulative_ = {0.0};
+  for (int i = 0; i < kTableIntervals; ++i) {
+    const double u0 = double(i) / kTableIntervals, u1 = double(i + 1) / kTableIntervals;
+    addInterval(u0, u1, lengthBetween(u0, u1), tol, 0);
+  }
+
+  const int n = kCurvatureSamples;
+  int best = 0;
+  double bestK = -1;
+  for (int j = 0; j <= n; ++j) {
+    const double k = std::abs(curvatureAtParameter(double(j) / n));
+    if (k > bestK) bestK = k, best = j;
+  }
+  // A cusp (the tangent vanishes) can hide between samples, and on a straight back-and-forth the
+  // curvature is zero on both sides of it. The speed is smallest where B'.B'' = 0, so look there.
+  for (double u : speedExtrema()) bestK = std::max(bestK, std::abs(curvatureAtParameter(u)));
+  if (std::isfinite(bestK)) {
+    // Golden-section search on the neighbouring samples: a near-cusp peak is much narrower than a step.
+    double lo = std::max(0.0, double(best - 1) / n), hi = std::min(1.0, double(best + 1) / n);
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    double u1 = hi - g * (hi - lo), u2 = lo + g * (hi - lo);
+    double k1 = std::abs(curvatureAtParameter(u1)), k2 = std::abs(curvatureAtParameter(u2));
+    for (int it = 0; it < kGoldenIterations; ++it) {
+      if (k1 > k2) {
+        hi = u2, u2 = u1, k2 = k1;
+        u1 = hi - g * (hi - lo), k1 = std::abs(curvatureAtParameter(u1));
+      } else {
+        lo = u1, u1 = u2, k1 = k2;
+        u2 = lo + g * (hi - lo), k2 = std::abs(curvatureAtParameter(u2));
+      }
+    }
+    bestK = std::max({bestK, k1, k2});
+  }
+  maxCurvature_ = bestK;
+}
+
+Vec2 BezierPath::point(double u) const {
+  const double v = 1 - u;
+  return v * v * v * p_[0] + 3 * v * v * u * p_[1] + 3 * v * u * u * p_[2] + u * u * u * p_[3];
+}
+
+Vec2 BezierPath::derivative(double u) const {
+  const double v = 1 - u;
+  return 3 * (v * v * (p_[1] - p_[0]) + 2 * v * u * (p_[2] - p_[1]) + u * u * (p_[3] - p_[2]));
+}
+
+Vec2 BezierPath::secondDerivative(double u) const {
+  return 6 * ((1 - u) * (p_[2] - 2 * p_[1] + p_[0]) + u * (p_[3] - 2 * p_[2] + p_[1]));
+}
+
+double BezierPath::lengthBetween(double u0, double u1) const {
+  const double half = (u1 - u0) / 2, mid = (u0 + u1) / 2;
+  double sum = 0;
+  for (int k = 0; k < 5; ++k) sum += kGaussWeights[k] * derivative(mid + half * kGaussNodes[k]).norm();
+  return sum * half;
+}
+
+void BezierPath::addInterval(double u0, double u1, double whole, double tol, int depth) {
+  const double mid = (u0 + u1) / 2, left = lengthBetween(u0, mid), right = lengthBetween(mid, u1);
+  if (depth >= kMaxRefinement || std::abs(left + right - whole) <= tol) {
+    knots_.push_back(mid), cumulative_.push_back(cumulative_.back() + left);
+    knots_.push_back(u1), cumulative_.push_back(cumulative_.back() + right);
+    return;
+  }
+  addInterval(u0, mid, left, tol, depth + 1);
+  addInterval(mid, u1, right, tol, depth + 1);
+}
+
+double BezierPath::polygonLength() const {
+  return (p_[1] - p_[0]).norm() + (p_[2] - p_[1]).norm() + (p_[3] - p_[2]).norm();
+}
+
+// Roots in (0, 1) of d|B'|^2/du = 2 B'.B'', a cubic: sign changes on a grid, then bisection.
+std::vector<double> BezierPath::speedExtrema() const {
+  std::vector<double> roots;
+  const auto f = [&](double u) { return derivative(u).dot(secondDerivative(u)); };
+  const int n = kCurvatureSamples;
+  double u0 = 0, f0 = f(0);
+  for (int j = 1; j <= n; ++j) {
+    const double u1 = double(j) / n, f1 = f(u1);
+    if (f0 == 0) roots.push_back(u0);
+    else if (f0 * f1 < 0) {
+      double lo = u0, hi = u1, flo = f0;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = (lo + hi) / 2, fm = f(mid);
+        if (fm * flo > 0) lo = mid, flo = fm;
+        else hi = mid;
+      }
+      roots.push_back((lo + hi) / 2);
+    }
+    u0 = u1, f0 = f1;
+  }
+  return roots;
+}
+
+double BezierPath::curvatureAtParameter(double u) const {
+  const Vec2 d1 = derivative(u), d2 = secondDerivative(u);
+  const double speed = d1.norm();
+  // Relative to the control polygon so that the test does not depend on the scene's scale.
+  if (speed <= 1e-12 * polygonLength()) return std::numeric_limits<double>::infinity();
+  return cross(d1, d2) / (speed * speed * speed);
+}
+
+double BezierPath::parameterAt(double s) const {
+  const double L = length();
+  if (!(s > 0) || L == 0) return 0;
+  if (s >= L) return 1;
+  const int last = int(knots_.size()) - 2;
+  const int i = std::clamp(
+      int(std::upper_bound(cumulative_.begin(), cumulative_.end(), s) - cumulative_.begin()) - 1, 0, last);
+  const double base = knots_[i], target = s - cumulative_[i];
+  const double span = cumulative_[i + 1] - cumulative_[i];
+  double lo = base, hi = knots_[i + 1];
+  double u = span > 0 ? base + (hi - base) * target / span : base;
+  // Newton on length(base, u) = target, falling back to bisection when a step leaves the bracket
+  // (the speed may nearly vanish near a cusp).
+  for (int it = 0; it < kNewtonIterations; ++it) {
+    const double f = lengthBetween(base, u) - target;
+    if (std::abs(f) <= 1e-14 * std::max(1.0, L)) break;
+    if (f > 0) hi = u;
+    else lo = u;
+    const double speed = derivative(u).norm();
+    double next = speed > 0 ? u - f / speed : lo - 1;
+    if (!(next > lo && next < hi)) next = (lo + hi) / 2;
+    u = next;
+  }
+  return u;
+}
+
+PlanarConfig BezierPath::eval(double s) const {
+  const double u = parameterAt(s);
+  const Vec2 p = point(u);
+  Vec2 t = derivative(u);
+  // At an exact cusp the tangent vanishes; its limit direction is along the second derivative.
+  if (t.squaredNorm() == 0) t = secondDerivative(u);
+  return {p.x(), p.y(), wrapAngle(std::atan2(t.y(), t.x()))};
+}
+
+double BezierPath::curvature(double s) const { return curvatureAtParameter(parameterAt(s)); }
+
+BezierPath bezierSteer(const PlanarConfig& a, const PlanarConfig& b, double handle) {
+  if (!(handle > 0) || !std::isfinite(handle)) throw Error("bezierSteer: handle distance must be positive");
+  for (double v : {a.x, a.y, a.theta, b.x, b.y, b.theta})
+    if (!std::isfinite(v)) throw Error("bezierSteer: configurations must be finite");
+  const Vec2 p0(a.x, a.y), p3(b.x, b.y);
+  const Vec2 ha(std::cos(a.theta), std::sin(a.theta)), hb(std::cos(b.theta), std::sin(b.theta));
+  return BezierPath({p0, p0 + handle * ha, p3 - handle * hb, p3});
+}
+
+BezierSteering::BezierSteering(double handle) : handle_(handle) {
+  if (!(handle > 0) || !std::isfinite(handle)) throw Error("BezierSteering: handle distance must be positive");
+}
+
+std::unique_ptr<PlanarPath> BezierSteering::steer(const PlanarConfig& from, const PlanarConfig& to) const {
+  return std::make_unique<BezierPath>(bezierSteer(from, to, handle_));
+}
+
+}  // namespace porter::planner
