@@ -6,5 +6,6 @@
 namespace porter::cli {
 
 int runInfo(const std::vector<std::string>& args);
+int runPlan(const std::vector<std::string>& args);
 
 }  // namespace porter::cli

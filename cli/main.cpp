@@ -15,6 +15,8 @@ void usage(std::ostream& out) {
          "\n"
          "commands:\n"
          "  info SCENE [--json]     polygons, reduced DOFs and characters of a scene\n"
+         "  plan SCENE [options]    plan the scene: --stage plan, --seed N, --planner NAME, --roadmap FILE,\n"
+         "                          --out DIR, --fps F; writes DIR/report.json and DIR/path.json\n"
          "  version                 print the version\n"
          "  help                    this text\n";
 }
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd == "info") return porter::cli::runInfo(args);
+    if (cmd == "plan") return porter::cli::runPlan(args);
     std::cerr << "porter: unknown command '" << cmd << "'\n\n";
     usage(std::cerr);
     return 2;

@@ -1,6 +1,16 @@
 # porter_planner: stage I (reduced system, cooperative space, steering/, planners, trajectory). Depends on core.
 add_library(porter_planner
   planner_module.cpp
+  roadmap.cpp
+  planner.cpp
+  visibility_prm.cpp
+  basic_prm.cpp
+  rrt_connect.cpp
+  path.cpp
+  reduced_system.cpp
+  cooperative_space.cpp
+  reduced_space.cpp
+  path_planning.cpp
   steering/local_path.cpp
   steering/bezier_steering.cpp
   steering/reeds_shepp.cpp

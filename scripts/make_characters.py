@@ -84,7 +84,7 @@ def mannequin():
     j("root", "freeflyer", None, "pelvis", origin(), "locomotion", [-1000, -1000, -10], [1000, 1000, 10],
       collision=[capsule(0.11, 0.2, (0, 0, -0.03), (math.pi / 2, 0, 0))])
     # Spine and head (adaptability).
-    lumbar_z, abdomen_z, thorax_z, neck_z, head_z = 0.08, 0.09, 0.11, 0.26, 0.08
+    lumbar_z, abdomen_z, thorax_z, neck_z, head_z = 0.08, 0.09, 0.11, 0.25, 0.07
     j("lumbar", "spherical", "pelvis", "lumbar", origin((0, 0, lumbar_z)), "adaptability",
       [D(-15), D(-15), D(-20)], [D(15), D(35), D(20)], collision=[capsule(0.11, 0.06, (0, 0, 0.045), (math.pi / 2, 0, 0))])
     j("abdomen", "revolute", "lumbar", "abdomen", origin((0, 0, abdomen_z)), "adaptability",
@@ -95,7 +95,7 @@ def mannequin():
       [D(-25), D(-30), D(-50)], [D(25), D(40), D(50)], collision=[capsule(0.05, 0.05, (0, 0, 0.04))])
     head_r = 0.1
     j("head", "spherical", "neck", "head", origin((0, 0, head_z)), "adaptability",
-      [D(-20), D(-25), D(-30)], [D(20), D(30), D(30)], collision=[sphere(head_r, (0.01, 0, 0.1))])
+      [D(-20), D(-25), D(-30)], [D(20), D(30), D(30)], collision=[sphere(head_r, (0.01, 0, 0.055))])
 
     shoulder_from_thorax_z = shoulder_z - (pelvis_z + lumbar_z + abdomen_z + thorax_z)
     arms = []
@@ -141,7 +141,7 @@ def mannequin():
         s = float(side)
         frames.append({"name": f"{p}_heel", "body": f"{p}_foot", **origin((ankle_h, s * 0.05, 0))})
         frames.append({"name": f"{p}_toe", "body": f"{p}_foot", **origin((ankle_h, -s * 0.2, 0))})
-    frames.append({"name": "eyes", "body": "head", **origin((0.09, 0, 0.1))})
+    frames.append({"name": "eyes", "body": "head", **origin((0.09, 0, 0.06))})
 
     reach_max = upper_arm + forearm + 0.075
     elbow_max = D(145)

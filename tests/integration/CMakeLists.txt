@@ -1,1 +1,11 @@
 # Command-line integration tests: run the real `porter` binary on the shipped scenes.
+add_executable(porter_integration_tests
+  cli_runner.cpp
+  test_cli_info.cpp
+  test_cli_plan.cpp
+)
+target_link_libraries(porter_integration_tests PRIVATE porter_core GTest::gtest_main)
+target_compile_definitions(porter_integration_tests PRIVATE
+  PORTER_BIN="$<TARGET_FILE:porter>" PORTER_DATA_DIR="${PORTER_DATA_DIR}" PORTER_SHARED_DIR="${PORTER_SHARED_DIR}")
+add_dependencies(porter_integration_tests porter)
+gtest_discover_tests(porter_integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)

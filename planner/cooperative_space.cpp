@@ -1,0 +1,139 @@
+#include "planner/cooperative_space.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/scene_check.hpp"
+
+namespace porter::planner {
+
+namespace {
+
+double yawOfPose(const Pose& p) { return std::atan2(p.linear()(1, 0), p.linear()(0, 0)); }
+
+}  // namespace
+
+CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
+  const Scene& s = sys.scene();
+  carriers_.resize(sys.numCharacters());
+  for (int k = 0; k < static_cast<int>(s.object.grasps.size()); ++k) {
+    const Grasp& g = s.object.grasps[k];
+    const int c = characterIndex(s, g.character);
+    if (c < 0) throw Error(s.sourceFile, "/object/grasps/" + std::to_string(k), "unknown character " + g.character);
+    const Arm* arm = findArm(sys.character(c), g.arm);
+    if (!arm) throw Error(s.sourceFile, "/object/grasps/" + std::to_string(k), "unknown arm " + g.arm);
+    carriers_[c].holds.push_back({k, arm});
+  }
+  const VecX start = toReducedVector(s, s.start);
+  const Pose obj = sys.objectPose(start);
+  for (int c = 0; c < sys.numCharacters(); ++c) {
+    const Vec3 b = sys.base(start, c);
+    const Vec3 local = obj.inverse() * Vec3(b.x(), b.y(), 0);
+    carriers_[c].relative = Vec3(local.x(), local.y(), wrapAngle(b.z() - yawOfPose(obj)));
+  }
+  // Heights at which the object keeps every grasp within reach (tight for horizontal objects; for tilted ones
+  // the grasp offset's length bounds its height change).
+  zMin_ = -1e9;
+  zMax_ = 1e9;
+  for (const Carrier& car : carriers_)
+    for (const Hold& h : car.holds) {
+      const Vec3 g = s.object.grasps[h.grasp].frame.translation();
+      const double gz = sys.horizontal() ? g.z() : -g.norm();
+      const double gzHi = sys.horizontal() ? g.z() : g.norm();
+      zMin_ = std::max(zMin_, h.arm->shoulderInBase.z() - h.arm->maxReach - gz);
+      zMax_ = std::min(zMax_, h.arm->shoulderInBase.z() + h.arm->maxReach - gzHi);
+    }
+  if (carriers_.empty() || s.object.grasps.empty()) zMin_ = 0, zMax_ = 2.5;
+  // Non-rigid link between each pair of characters: their grasps are a fixed distance apart on the object, and
+  // each base stays within reach of its own grasps.
+  for (int a = 0; a < sys.numCharacters(); ++a)
+    for (int b = a + 1; b < sys.numCharacters(); ++b) {
+      if (carriers_[a].holds.empty() || carriers_[b].holds.empty()) continue;
+      const Vec3 ga = s.object.grasps[carriers_[a].holds[0].grasp].frame.translation();
+      const Vec3 gb = s.object.grasps[carriers_[b].holds[0].grasp].frame.translation();
+      const Arm& aa = *carriers_[a].holds[0].arm;
+      const Arm& ab = *carriers_[b].holds[0].arm;
+      const double ra = aa.maxReach + aa.shoulderInBase.head<2>().norm();
+      const double rb = ab.maxReach + ab.shoulderInBase.head<2>().norm();
+      const double d = (ga - gb).head<2>().norm();
+      links_.push_back({a, b, std::max(0.0, d - ra - rb), d + ra + rb});
+    }
+}
+
+bool CooperativeSpace::carrierOk(const VecX& q, int c, const Pose& object) const {
+  const Scene& s = sys_.scene();
+  const Vec3 b = sys_.base(q, c);
+  const double heading = wrapAngle(b.z() - yawOfPose(object));
+  if (std::abs(wrapAngle(heading - carriers_[c].relative.z())) > magic::kHeadingTolerance) return false;
+  for (const Hold& h : carriers_[c].holds) {
+    const Vec3 g = (object * s.object.grasps[h.grasp].frame).translation();
+    if (!checkShell(*h.arm, b, g).inside) return false;
+  }
+  return true;
+}
+
+bool CooperativeSpace::satisfied(const VecX& q) const {
+  const Pose object = sys_.objectPose(q);
+  for (const LinkExtension& l : links_) {
+    const double d = (sys_.base(q, l.a).head<2>() - sys_.base(q, l.b).head<2>()).norm();
+    if (d < l.minDistance || d > l.maxDistance) return false;
+  }
+  for (int c = 0; c < sys_.numCharacters(); ++c)
+    if (!carrierOk(q, c, object)) return false;
+  return true;
+}
+
+bool CooperativeSpace::sampleBase(Rng& rng, const VecX& q, int c, Vec3& base) const {
+  const Pose object = sys_.objectPose(q);
+  const double yaw = yawOfPose(object);
+  const Vec3& rel = carriers_[c].relative;
+  VecX trial = q;
+  for (int t = 0; t < magic::kBaseTries; ++t) {
+    const Vec3 local(rel.x() + rng.uniform(-magic::kPlacementSpread, magic::kPlacementSpread),
+                     rel.y() + rng.uniform(-magic::kPlacementSpread, magic::kPlacementSpread), 0);
+    const Vec3 w = object * local;
+    base = Vec3(w.x(), w.y(), wrapAngle(yaw + rel.z() + rng.uniform(-0.7, 0.7) * magic::kHeadingTolerance));
+    trial.segment<3>(sys_.baseIndex(c)) = base;
+    if (carrierOk(trial, c, object)) return true;
+  }
+  return false;
+}
+
+bool CooperativeSpace::sample(Rng& rng, VecX& q) const {
+  const VecX& lo = sys_.lower();
+  const VecX& hi = sys_.upper();
+  q = VecX::Zero(sys_.dimension());
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    q[0] = rng.uniform(lo[0], hi[0]);
+    q[1] = rng.uniform(lo[1], hi[1]);
+    q[2] = rng.uniform(std::max(lo[2], zMin_), std::min(hi[2], zMax_));
+    if (sys_.horizontal()) {
+      q[3] = rng.uniform(-kPi, kPi);
+    } else {
+      q[3] = rng.uniform(lo[3], hi[3]);
+      q[4] = rng.uniform(lo[4], hi[4]);
+      q[5] = rng.uniform(-kPi, kPi);
+    }
+    bool ok = true;
+    for (int c = 0; c < sys_.numCharacters() && ok; ++c) {
+      Vec3 b;
+      ok = sampleBase(rng, q, c, b);
+      if (ok) q.segment<3>(sys_.baseIndex(c)) = b;
+    }
+    if (ok && sys_.withinBounds(q) && satisfied(q)) return true;
+  }
+  return false;
+}
+
+std::vector<WorldShell> CooperativeSpace::shells(const VecX& q) const {
+  std::vector<WorldShell> r;
+  for (int c = 0; c < sys_.numCharacters(); ++c) {
+    const Pose base = basePose(sys_.base(q, c));
+    for (const Arm& a : sys_.character(c).arms)
+      r.push_back({c, a.name, base * a.shoulderInBase, a.minReach, a.maxReach, base.linear() * a.coneAxis,
+                   a.coneHalfAngle});
+  }
+  return r;
+}
+
+}  // namespace porter::planner

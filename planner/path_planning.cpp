@@ -1,0 +1,96 @@
+#include "planner/path_planning.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/scene_json.hpp"
+
+namespace porter::planner {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+PathPlanning::PathPlanning(const Scene& scene, PathPlanningOptions options)
+    : scene_(scene), options_(std::move(options)), smoothRng_(1) {
+  seed_ = options_.seed ? options_.seed : scene.parameters.seed;
+  plannerName_ = options_.planner.empty() ? scene.parameters.planner : options_.planner;
+  space_ = std::make_unique<ReducedSpace>(scene);
+  planner_ = makePlanner(plannerName_, *space_, seed_, options_.plannerOptions);
+  // The smoothing stream is split from the seed so that learning and smoothing don't disturb each other.
+  smoothRng_ = Rng(seed_ ^ 0x5DEECE66Dull);
+}
+
+std::string PathPlanning::fingerprint() const {
+  nlohmann::json j = sceneToJson(scene_);
+  j.erase("parameters");  // the planner's seed or frame rate don't change what the roadmap means
+  const std::size_t h = std::hash<std::string>{}(j.dump());
+  return scene_.name + "/" + plannerName_ + "/dofs" + std::to_string(space_->dimension()) + "/" + std::to_string(h);
+}
+
+void PathPlanning::learn(const StopFn& stop, const std::function<void(double)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  loaded_ = false;
+  if (!options_.roadmapFile.empty() && std::filesystem::exists(options_.roadmapFile)) {
+    planner_->setRoadmap(Roadmap::load(options_.roadmapFile, fingerprint()));
+    loaded_ = true;
+  } else {
+    planner_->learn(stop, progress);
+    if (!options_.roadmapFile.empty() && !(stop && stop())) planner_->roadmap().save(options_.roadmapFile, fingerprint());
+  }
+  times_.learn = secondsSince(t0);
+}
+
+bool PathPlanning::computePath(const StopFn& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const VecX start = toReducedVector(scene_, scene_.start);
+  const VecX goal = toReducedVector(scene_, scene_.goal);
+  const QueryResult r = planner_->query(start, goal, stop);
+  if (!r.success) {
+    reason_ = r.reason;
+    if (!space_->isValid(start)) reason_ += ": " + space_->whyInvalid(start);
+    else if (!space_->isValid(goal)) reason_ += ": " + space_->whyInvalid(goal);
+    times_.path = secondsSince(t0);
+    return false;
+  }
+  raw_.waypoints = r.waypoints;
+  rawNodes_ = r.nodes;
+  smooth_ = shortcut(*space_, raw_, smoothRng_, options_.shortcutIterations);
+  reason_.clear();
+  times_.path = secondsSince(t0);
+  return true;
+}
+
+const Trajectory& PathPlanning::sample(double fps) {
+  const auto t0 = std::chrono::steady_clock::now();
+  trajectory_ = sampleTrajectory(*space_, smooth_, scene_.parameters.vMax, scene_.parameters.aMax,
+                                 fps > 0 ? fps : scene_.parameters.fps);
+  times_.trajectory = secondsSince(t0);
+  return trajectory_;
+}
+
+int PathPlanning::rawSegmentAt(const VecX& q) const {
+  int best = 0;
+  double bd = 1e300;
+  for (int i = 0; i + 1 < static_cast<int>(raw_.waypoints.size()); ++i) {
+    for (int k = 0; k <= 10; ++k) {
+      const double d = space_->distance(space_->interpolate(raw_.waypoints[i], raw_.waypoints[i + 1], k / 10.0), q);
+      if (d < bd) bd = d, best = i;
+    }
+  }
+  return best;
+}
+
+bool PathPlanning::removeEdgeOfSegment(int segment) {
+  if (segment < 0 || segment + 1 >= static_cast<int>(rawNodes_.size())) return false;
+  return planner_->roadmap().removeEdge(rawNodes_[segment], rawNodes_[segment + 1]);
+}
+
+}  // namespace porter::planner

@@ -1,0 +1,76 @@
+#pragma once
+// Stage I as one object the command line and the studio both drive (§5.1, COMPUTEPATH and SAMPLING of
+// Algorithm 3): learn the roadmap (or load it), query, smooth by shortcuts, time-parameterise. It keeps the space
+// and the roadmap alive so that failure recovery (§5.4) can remove an edge and search again.
+#include <memory>
+#include <string>
+
+#include "planner/path.hpp"
+#include "planner/planner.hpp"
+#include "planner/reduced_space.hpp"
+
+namespace porter::planner {
+
+struct PathPlanningOptions {
+  std::string planner;          ///< empty: the scene's
+  std::uint64_t seed = 0;       ///< 0: the scene's
+  std::string roadmapFile;      ///< load from here when it exists and fits, save there after learning
+  int shortcutIterations = 60;
+  PlannerOptions plannerOptions;
+};
+
+struct PathPlanningTimes {
+  double learn = 0, path = 0, trajectory = 0;  ///< seconds
+};
+
+class PathPlanning {
+public:
+  /// scene: with assets loaded; kept by reference.
+  PathPlanning(const Scene& scene, PathPlanningOptions options);
+
+  /// Learns the roadmap (or loads options.roadmapFile). progress in [0, 1].
+  void learn(const StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
+  /// COMPUTEPATH: query start to goal on the roadmap, then shortcut. False with reason() when there is none.
+  bool computePath(const StopFn& stop = nullptr);
+  /// SAMPLING at the scene's v_max, a_max and the given frame rate (0: the scene's).
+  const Trajectory& sample(double fps = 0);
+  /// Failure recovery: removes the roadmap edge under local path `segment` of the raw path (the one
+  /// computePath found before smoothing, whose waypoints are roadmap nodes). False when there is none.
+  bool removeEdgeOfSegment(int segment);
+  /// The raw-path segment whose local path contains arc length `s` of the smoothed path (approximately: the
+  /// segment nearest to that configuration).
+  int rawSegmentAt(const VecX& q) const;
+
+  const std::string& reason() const { return reason_; }
+  const Path& rawPath() const { return raw_; }
+  const Path& path() const { return smooth_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  const PathPlanningTimes& times() const { return times_; }
+  bool roadmapLoaded() const { return loaded_; }
+  std::uint64_t seed() const { return seed_; }
+  const std::string& plannerName() const { return plannerName_; }
+  /// Fingerprint of the scene and planner that a saved roadmap must match.
+  std::string fingerprint() const;
+
+  ReducedSpace& space() { return *space_; }
+  Planner& planner() { return *planner_; }
+  const Roadmap& roadmap() const { return planner_->roadmap(); }
+  std::uint64_t collisionChecks() const { return space_->collisionChecks(); }
+
+private:
+  const Scene& scene_;
+  PathPlanningOptions options_;
+  std::uint64_t seed_;
+  std::string plannerName_;
+  std::unique_ptr<ReducedSpace> space_;
+  std::unique_ptr<Planner> planner_;
+  Path raw_, smooth_;
+  std::vector<int> rawNodes_;
+  Trajectory trajectory_;
+  PathPlanningTimes times_;
+  std::string reason_;
+  bool loaded_ = false;
+  Rng smoothRng_;
+};
+
+}  // namespace porter::planner

@@ -1,0 +1,49 @@
+#pragma once
+// The reduced cooperative system as a planning Space (§5.1): samples from the cooperative space, validity by
+// collision of the object's real shape and every locomotion bound (against the environment, against each other
+// and the object) plus the cooperative constraints, local paths by the composite steering method checked at the
+// scene's resolution. Every collision query is counted.
+#include <memory>
+#include <optional>
+
+#include "core/collision_world.hpp"
+#include "planner/cooperative_space.hpp"
+#include "planner/space.hpp"
+
+namespace porter::planner {
+
+class ReducedSpace final : public Space {
+public:
+  /// scene: with assets loaded; owns its collision world (built from the scene).
+  explicit ReducedSpace(const Scene& scene);
+
+  int dimension() const override { return sys_.dimension(); }
+  VecX sample(Rng& rng) override;
+  bool isValid(const VecX& q) override;
+  double distance(const VecX& a, const VecX& b) const override { return sys_.distance(a, b); }
+  double pathLength(const VecX& a, const VecX& b) const override;
+  VecX interpolate(const VecX& a, const VecX& b, double t) const override;
+  bool checkMotion(const VecX& a, const VecX& b) override;
+  bool symmetric() const override { return !sys_.hasForwardOnlyBodies(); }
+  std::uint64_t collisionChecks() const override { return world_->checkCount(); }
+
+  const ReducedSystem& system() const { return sys_; }
+  const CooperativeSpace& cooperative() const { return coop_; }
+  CollisionWorld& world() { return *world_; }
+  /// Why q is invalid, in words (empty when valid); for reports and the studio.
+  std::string whyInvalid(const VecX& q);
+  /// Number of configurations a local path of this length is checked at.
+  int resolutionSteps(double length) const;
+
+private:
+  bool collisionFree(const VecX& q);
+  const CompositePath& cached(const VecX& a, const VecX& b) const;
+
+  const Scene& scene_;
+  ReducedSystem sys_;
+  CooperativeSpace coop_;
+  std::unique_ptr<CollisionWorld> world_;
+  mutable std::optional<CompositePath> cache_;
+};
+
+}  // namespace porter::planner

@@ -1,0 +1,161 @@
+#include "planner/reduced_system.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "planner/steering/bezier_steering.hpp"
+#include "planner/steering/reeds_shepp.hpp"
+
+namespace porter::planner {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+PlanarConfig planar(const Vec3& b) { return {b.x(), b.y(), b.z()}; }
+
+// A zero-length path that stays at one configuration.
+class StillPath final : public PlanarPath {
+public:
+  explicit StillPath(PlanarConfig c) : c_(c) {}
+  double length() const override { return 0; }
+  PlanarConfig eval(double) const override { return c_; }
+  bool forwardAt(double) const override { return true; }
+  double curvature(double) const override { return 0; }
+  std::unique_ptr<PlanarPath> clone() const override { return std::make_unique<StillPath>(*this); }
+
+private:
+  PlanarConfig c_;
+};
+
+}  // namespace
+
+ReducedSystem::ReducedSystem(const Scene& scene) : scene_(scene) {
+  for (const auto& ci : scene.characters)
+    if (!ci.character) throw Error(scene.sourceFile, "/characters", "scene assets are not loaded");
+  dim_ = reducedDofs(scene);
+  lower_ = VecX::Constant(dim_, -kInf);
+  upper_ = VecX::Constant(dim_, kInf);
+  // Positions stay within the environment's bounding box (the floor's extent, a bit of margin).
+  Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
+  for (const EnvironmentItem& it : scene.environment) {
+    if (!it.mesh || it.mesh->vertices.empty()) continue;
+    const auto [a, b] = it.mesh->bounds();
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner((k & 1) ? b.x() : a.x(), (k & 2) ? b.y() : a.y(), (k & 4) ? b.z() : a.z());
+      const Vec3 w = it.pose * corner;
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+  }
+  if (!(lo.x() < hi.x())) lo = Vec3(-10, -10, 0), hi = Vec3(10, 10, 3);
+  lower_.head<3>() = Vec3(lo.x(), lo.y(), 0.0);
+  upper_.head<3>() = Vec3(hi.x(), hi.y(), std::max(hi.z(), 2.5));
+  if (!horizontal()) {
+    lower_.segment<2>(3).setConstant(-magic::kFreeObjectTilt);
+    upper_.segment<2>(3).setConstant(magic::kFreeObjectTilt);
+  }
+  for (int c = 0; c < numCharacters(); ++c) {
+    lower_.segment<2>(baseIndex(c)) = lo.head<2>();
+    upper_.segment<2>(baseIndex(c)) = hi.head<2>();
+  }
+  if (scene.object.mesh && !scene.object.mesh->vertices.empty()) {
+    double r = 0;
+    for (const Vec3& v : scene.object.mesh->vertices) r = std::max(r, v.norm());
+    rotationWeight_ = r;
+  }
+}
+
+bool ReducedSystem::withinBounds(const VecX& q) const {
+  if (q.size() != dim_) return false;
+  for (int i = 0; i < dim_; ++i)
+    if (!(q[i] >= lower_[i] && q[i] <= upper_[i])) return false;
+  return true;
+}
+
+Pose ReducedSystem::objectPose(const VecX& q) const {
+  const ObjectConfig o = objectConfig(q);
+  Pose p = Pose::Identity();
+  p.translation() = o.p;
+  p.linear() = o.q.toRotationMatrix();
+  return p;
+}
+
+ObjectConfig ReducedSystem::objectConfig(const VecX& q) const {
+  ObjectConfig o;
+  o.p = q.head<3>();
+  if (horizontal()) o.q = Quat(Eigen::AngleAxisd(q[3], Vec3::UnitZ()));
+  else o.q = Quat(rpyToMatrix(q[3], q[4], q[5]));
+  return o;
+}
+
+void ReducedSystem::setObject(VecX& q, const ObjectConfig& o) const {
+  q.head<3>() = o.p;
+  const Vec3 rpy = matrixToRpy(o.q.toRotationMatrix());
+  if (horizontal()) q[3] = rpy[2];
+  else q.segment<3>(3) = rpy;
+}
+
+double ReducedSystem::distance(const VecX& a, const VecX& b) const {
+  double d = objectDistance(objectConfig(a), objectConfig(b), rotationWeight_);
+  for (int c = 0; c < numCharacters(); ++c) {
+    const Vec3 da = base(a, c), db = base(b, c);
+    d += (da.head<2>() - db.head<2>()).norm() + 0.3 * std::abs(wrapAngle(db.z() - da.z()));
+  }
+  return d;
+}
+
+double ReducedSystem::turningRadius(int c) const {
+  if (scene_.parameters.turningRadius > 0) return scene_.parameters.turningRadius;
+  const double r = character(c).turningRadius;
+  return r > 0 ? r : 0.5;
+}
+
+CompositePath ReducedSystem::steer(const VecX& a, const VecX& b) const { return CompositePath(*this, a, b); }
+
+bool ReducedSystem::hasForwardOnlyBodies() const {
+  for (int c = 0; c < numCharacters(); ++c)
+    if (isMannequin(c)) return true;
+  return false;
+}
+
+CompositePath::CompositePath(const ReducedSystem& sys, const VecX& a, const VecX& b) : sys_(&sys), a_(a), b_(b) {
+  object_ = StraightLinePath{sys.objectConfig(a), sys.objectConfig(b), sys.horizontal()};
+  length_ = object_.length(sys.rotationWeight());
+  for (int c = 0; c < sys.numCharacters(); ++c) {
+    const PlanarConfig pa = planar(sys.base(a, c)), pb = planar(sys.base(b, c));
+    const bool same = std::hypot(pa.x - pb.x, pa.y - pb.y) < 1e-12 && std::abs(wrapAngle(pa.theta - pb.theta)) < 1e-12;
+    std::unique_ptr<PlanarPath> p;
+    if (same) {
+      p = std::make_unique<StillPath>(pa);
+    } else if (sys.isMannequin(c)) {
+      auto bz = std::make_unique<BezierPath>(bezierSteer(pa, pb, sys.scene().parameters.bezierDistance));
+      maxMannequinCurvature_ = std::max(maxMannequinCurvature_, bz->maxCurvature());
+      p = std::move(bz);
+    } else {
+      p = std::make_unique<ReedsSheppPath>(reedsShepp(pa, pb, sys.turningRadius(c)));
+    }
+    length_ = std::max(length_, p->length());
+    bases_.push_back(std::move(p));
+  }
+}
+
+bool CompositePath::tooSharpForMannequins() const {
+  return maxMannequinCurvature_ > 1.0 / magic::kMannequinMinTurnRadius;
+}
+
+VecX CompositePath::eval(double t) const {
+  t = std::clamp(t, 0.0, 1.0);
+  if (t == 0) return a_;
+  if (t == 1) return b_;
+  VecX q(a_.size());
+  sys_->setObject(q, object_.eval(t));
+  for (int c = 0; c < static_cast<int>(bases_.size()); ++c) {
+    const PlanarConfig p = bases_[c]->eval(t * bases_[c]->length());
+    q.segment<3>(sys_->baseIndex(c)) = Vec3(p.x, p.y, p.theta);
+  }
+  return q;
+}
+
+}  // namespace porter::planner

@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+TEST(CliPlan, OfficeStagePlanWritesReportAndPath) {
+  const std::string out = freshDir("plan_office");
+  const std::string scene = std::string(PORTER_DATA_DIR) + "/scenes/office.json";
+  const CliResult r = runPorter("plan " + scene + " --stage plan --seed 3 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rep = nlohmann::json::parse(readFile(out + "/report.json"));
+  EXPECT_TRUE(rep["success"].get<bool>());
+  EXPECT_EQ(rep["seed"], 3);
+  EXPECT_EQ(rep["planner"], "visprm");
+  EXPECT_GT(rep["collision_checks"].get<long>(), 0);
+  for (const char* k : {"nodes", "guards", "connectors", "edges"}) EXPECT_TRUE(rep["roadmap"].contains(k)) << k;
+  for (const char* k : {"learn", "path", "trajectory"}) EXPECT_TRUE(rep["stages"][k].contains("seconds")) << k;
+  const auto path = nlohmann::json::parse(readFile(out + "/path.json"));
+  EXPECT_EQ(path["frames"].size(), rep["frames"].get<std::size_t>());
+  EXPECT_EQ(path["frames"][0]["q"].size(), 7u);
+  // Frames follow the duration at the scene's rate.
+  const double fps = rep["fps"], dur = rep["duration_s"];
+  EXPECT_NEAR(static_cast<double>(rep["frames"].get<int>()), dur * fps + 1, 1.01);
+}
+
+TEST(CliPlan, SameSeedSamePath) {
+  const std::string a = freshDir("plan_a"), b = freshDir("plan_b");
+  const std::string scene = std::string(PORTER_DATA_DIR) + "/scenes/office.json";
+  ASSERT_EQ(runPorter("plan " + scene + " --stage plan --seed 5 --out " + a).status, 0);
+  ASSERT_EQ(runPorter("plan " + scene + " --stage plan --seed 5 --out " + b).status, 0);
+  EXPECT_EQ(readFile(a + "/path.json"), readFile(b + "/path.json"));
+}
+
+TEST(CliPlan, RoadmapIsSavedReusedAndRefusedForAnotherScene) {
+  const std::string dir = freshDir("plan_roadmap");
+  const std::string office = std::string(PORTER_DATA_DIR) + "/scenes/office.json";
+  const std::string columns = std::string(PORTER_DATA_DIR) + "/scenes/columns.json";
+  ASSERT_EQ(runPorter("plan " + office + " --stage plan --roadmap " + dir + "/rm.json --out " + dir + "/1").status, 0);
+  const CliResult again = runPorter("plan " + office + " --stage plan --roadmap " + dir + "/rm.json --out " + dir + "/2");
+  ASSERT_EQ(again.status, 0) << again.err;
+  const auto rep = nlohmann::json::parse(readFile(dir + "/2/report.json"));
+  EXPECT_TRUE(rep["roadmap"]["loaded"].get<bool>());
+  const CliResult other = runPorter("plan " + columns + " --stage plan --roadmap " + dir + "/rm.json --out " + dir + "/3");
+  EXPECT_NE(other.status, 0);
+  EXPECT_NE(other.err.find("roadmap"), std::string::npos) << other.err;
+}
+
+TEST(CliPlan, BadOptionsAreRefused) {
+  const std::string scene = std::string(PORTER_DATA_DIR) + "/scenes/office.json";
+  EXPECT_NE(runPorter("plan " + scene + " --seed x").status, 0);
+  EXPECT_NE(runPorter("plan " + scene + " --planner nosuch --out /tmp/porter_it_nosuch").status, 0);
+  EXPECT_NE(runPorter("plan " + scene + " --bogus 1").status, 0);
+}
