@@ -6,6 +6,9 @@ add_library(porter_core
   paths.cpp
   json_reader.cpp
   mesh.cpp
+  primitives.cpp
+  mesh_loader.cpp
+  collision_world.cpp
   joint.cpp
   model.cpp
   kinematics.cpp

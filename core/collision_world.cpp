@@ -1,0 +1,828 @@
+#include "core/collision_world.hpp"
+
+// Bullet's headers are not warning-clean; keep our own warnings readable.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-copy"
+#pragma GCC diagnostic ignored "-Wunused-variable"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#include <btBulletCollisionCommon.h>
+#include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
+#include <BulletCollision/Gimpact/btGImpactShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+#pragma GCC diagnostic pop
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include "core/error.hpp"
+
+// Two paths, both on Bullet data structures:
+// - Boolean queries (the planner's hot path) walk Bullet's quantized BVH themselves so they can stop at the first
+//   contact, and answer with exact tests: capsule/sphere (segment-swept spheres) and boxes against triangles and
+//   each other analytically, cylinders and convex meshes with Bullet's GJK, concave meshes triangle by triangle.
+// - allContacts() goes through Bullet's collision algorithms (compound, convex-concave, GImpact) for depths.
+// A shape is a surface for concave meshes and the environment: something wholly inside a closed mesh, touching no
+// triangle, is not in contact (as in Bullet).
+
+namespace porter {
+
+namespace {
+
+// Tuning constants, in one place.
+namespace magic {
+constexpr btScalar kBulletMargin = 0.001f;  // inside boxes and cylinders (rounds their edges by 1 mm); EPA needs some
+constexpr double kAabbSlack = 1e-5;         // metres added around float BVH queries so rounding misses nothing
+constexpr double kDegenerate = 1e-12;       // triangles with |n| below this times (longest edge)^2 are dropped
+constexpr double kConvexTolerance = 1e-6;   // relative to the mesh size, for the convexity test of mesh shapes
+constexpr double kConvexTestBudget = 4e7;   // vertices x triangles beyond which a mesh is not tested for convexity
+}  // namespace magic
+
+using AabbPair = std::pair<Vec3, Vec3>;
+
+inline bool overlaps(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+  return alo.x() <= bhi.x() && blo.x() <= ahi.x() && alo.y() <= bhi.y() && blo.y() <= ahi.y() &&
+         alo.z() <= bhi.z() && blo.z() <= ahi.z();
+}
+
+inline btVector3 bt(const Vec3& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+
+btTransform bt(const Pose& p) {
+  const Mat3 R = p.linear();
+  btMatrix3x3 m(btScalar(R(0, 0)), btScalar(R(0, 1)), btScalar(R(0, 2)), btScalar(R(1, 0)), btScalar(R(1, 1)),
+                btScalar(R(1, 2)), btScalar(R(2, 0)), btScalar(R(2, 1)), btScalar(R(2, 2)));
+  return btTransform(m, bt(Vec3(p.translation())));
+}
+
+inline Vec3 eig(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+/// Bounds of a local box [lo, hi] moved by T.
+AabbPair movedBox(const Pose& T, const Vec3& lo, const Vec3& hi) {
+  const Vec3 c = T * (0.5 * (lo + hi));
+  const Vec3 e = T.linear().cwiseAbs() * (0.5 * (hi - lo));
+  return {c - e, c + e};
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Exact boolean tests. Touching counts as contact.
+
+struct Tri {
+  Vec3 v[3];
+  Vec3 n;  ///< unit normal
+};
+
+inline double segSegDist2(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2) {
+  const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double eps = 1e-20;
+  double s = 0, t = 0;
+  if (a <= eps && e <= eps) return r.squaredNorm();
+  if (a <= eps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= eps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;  // parallel: any s, fixed below
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (p1 + d1 * s - p2 - d2 * t).squaredNorm();
+}
+
+/// q (in the triangle's plane) inside the triangle or on its border.
+inline bool insideTriangle(const Vec3& q, const Tri& t) {
+  return t.n.dot((t.v[1] - t.v[0]).cross(q - t.v[0])) >= 0 && t.n.dot((t.v[2] - t.v[1]).cross(q - t.v[1])) >= 0 &&
+         t.n.dot((t.v[0] - t.v[2]).cross(q - t.v[2])) >= 0;
+}
+
+/// Segment p0-p1 swept by a sphere of radius r (a capsule; a sphere when p0 == p1) against a triangle.
+bool ssvTriangle(const Vec3& p0, const Vec3& p1, double r, const Tri& t) {
+  const double d0 = t.n.dot(p0 - t.v[0]), d1 = t.n.dot(p1 - t.v[0]);
+  if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) return false;
+  if ((d0 <= 0 && d1 >= 0) || (d0 >= 0 && d1 <= 0)) {
+    const double den = d0 - d1;
+    if (den != 0 && insideTriangle(p0 + (p1 - p0) * (d0 / den), t)) return true;
+  }
+  // Not crossing inside: the closest points are an endpoint over the face, or on an edge.
+  if (std::abs(d0) <= r && insideTriangle(p0 - d0 * t.n, t)) return true;
+  if (std::abs(d1) <= r && insideTriangle(p1 - d1 * t.n, t)) return true;
+  const double r2 = r * r;
+  return segSegDist2(p0, p1, t.v[0], t.v[1]) <= r2 || segSegDist2(p0, p1, t.v[1], t.v[2]) <= r2 ||
+         segSegDist2(p0, p1, t.v[2], t.v[0]) <= r2;
+}
+
+/// Squared distance from segment p0-p1 to the box [-h, h] (all in the box frame). The distance is convex and
+/// piecewise quadratic along the segment, so each piece is minimised in closed form.
+double segBoxDist2(const Vec3& p0, const Vec3& p1, const Vec3& h) {
+  const Vec3 d = p1 - p0;
+  auto f = [&](double t) {
+    const Vec3 p = p0 + t * d;
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double e = std::abs(p[k]) - h[k];
+      if (e > 0) s += e * e;
+    }
+    return s;
+  };
+  std::array<double, 8> ts{0.0, 1.0};
+  int n = 2;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0) continue;
+    for (double side : {-1.0, 1.0}) {
+      const double t = (side * h[k] - p0[k]) / d[k];
+      if (t > 0 && t < 1) ts[n++] = t;
+    }
+  }
+  for (int i = 1; i < n; ++i)  // insertion sort: at most 8 values
+    for (int j = i; j > 0 && ts[j] < ts[j - 1]; --j) std::swap(ts[j], ts[j - 1]);
+  double best = std::min(f(0), f(1));
+  for (int i = 0; i + 1 < n; ++i) {
+    const double ta = ts[i], tb = ts[i + 1];
+    if (tb <= ta) continue;
+    const Vec3 pm = p0 + 0.5 * (ta + tb) * d;
+    double A = 0, B = 0;
+    for (int k = 0; k < 3; ++k) {
+      double c;
+      if (pm[k] > h[k])
+        c = h[k];
+      else if (pm[k] < -h[k])
+        c = -h[k];
+      else
+        continue;
+      A += d[k] * d[k];
+      B += 2 * d[k] * (p0[k] - c);
+    }
+    if (A > 0) best = std::min(best, f(std::clamp(-B / (2 * A), ta, tb)));
+  }
+  return best;
+}
+
+/// Triangle v0 v1 v2 (in the box frame) against the box [-h, h]: separating axes (box faces, triangle normal,
+/// the nine edge cross products).
+bool boxTriangle(const Vec3& h, const Vec3& v0, const Vec3& v1, const Vec3& v2) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::min({v0[k], v1[k], v2[k]}) > h[k] || std::max({v0[k], v1[k], v2[k]}) < -h[k]) return false;
+  }
+  const Vec3 f[3] = {v1 - v0, v2 - v1, v0 - v2};
+  const Vec3 n = f[0].cross(f[1]);
+  if (std::abs(n.dot(v0)) > h.dot(n.cwiseAbs())) return false;
+  for (int k = 0; k < 3; ++k) {
+    for (const Vec3& e : f) {
+      const Vec3 a = Vec3::Unit(k).cross(e);
+      const double p0 = a.dot(v0), p1 = a.dot(v1), p2 = a.dot(v2);
+      const double r = h.dot(a.cwiseAbs());
+      if (std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r) return false;
+    }
+  }
+  return true;
+}
+
+/// Oriented boxes: half extents ha, hb; B's rotation R and centre t expressed in A's frame (15 axes).
+bool boxBox(const Vec3& ha, const Vec3& hb, const Mat3& R, const Vec3& t) {
+  const Mat3 AR = R.cwiseAbs().array() + 1e-9;  // keeps near-parallel edge axes from false separations
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t[i]) > ha[i] + hb.dot(AR.row(i))) return false;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(t.dot(R.col(j))) > ha.dot(AR.col(j)) + hb[j]) return false;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = ha[i1] * AR(i2, j) + ha[i2] * AR(i1, j);
+      const double rb = hb[j1] * AR(i, j2) + hb[j2] * AR(i, j1);
+      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb) return false;
+    }
+  }
+  return true;
+}
+
+/// Two triangles: separating axes (normals, edge cross products; in-plane edge normals when nearly coplanar).
+bool triTri(const Tri& A, const Tri& B) {
+  auto separated = [&](const Vec3& axis) {
+    const double a0 = axis.dot(A.v[0]), a1 = axis.dot(A.v[1]), a2 = axis.dot(A.v[2]);
+    const double b0 = axis.dot(B.v[0]), b1 = axis.dot(B.v[1]), b2 = axis.dot(B.v[2]);
+    return std::max({a0, a1, a2}) < std::min({b0, b1, b2}) || std::max({b0, b1, b2}) < std::min({a0, a1, a2});
+  };
+  if (separated(A.n) || separated(B.n)) return false;
+  const Vec3 ea[3] = {A.v[1] - A.v[0], A.v[2] - A.v[1], A.v[0] - A.v[2]};
+  const Vec3 eb[3] = {B.v[1] - B.v[0], B.v[2] - B.v[1], B.v[0] - B.v[2]};
+  for (const Vec3& a : ea) {
+    for (const Vec3& b : eb) {
+      const Vec3 axis = a.cross(b);
+      if (axis.squaredNorm() > 1e-18 * a.squaredNorm() * b.squaredNorm() && separated(axis)) return false;
+    }
+  }
+  if (A.n.cross(B.n).squaredNorm() < 1e-12) {  // (nearly) coplanar: the cross products above are all normals
+    for (int i = 0; i < 3; ++i)
+      if (separated(A.n.cross(ea[i])) || separated(B.n.cross(eb[i]))) return false;
+  }
+  return true;
+}
+
+/// Bullet GJK on the cores of two convex shapes (no margins), then the radii: they touch when the cores overlap or
+/// come within ra + rb. A GJK failure counts as contact.
+bool gjkTouch(const btConvexShape* a, const btTransform& ta, double ra, const btConvexShape* b, const btTransform& tb,
+              double rb) {
+  btGjkEpaSolver2::sResults res;
+  btVector3 guess = tb.getOrigin() - ta.getOrigin();
+  if (guess.length2() < btScalar(1e-12)) guess = btVector3(1, 0, 0);
+  if (!btGjkEpaSolver2::Distance(a, ta, b, tb, guess, res)) return true;
+  return double(res.distance) <= ra + rb;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Triangle sets with Bullet's BVH.
+
+/// Calls f(triangleIndex) for every triangle whose BVH box overlaps the query until f returns true.
+template <class F>
+struct StopCallback : btNodeOverlapCallback {
+  F& f;
+  bool hit = false;
+  explicit StopCallback(F& fn) : f(fn) {}
+  void processNode(int, int triangleIndex) override {
+    if (!hit && f(triangleIndex)) hit = true;  // the walk cannot be cut short; the rest is box tests only
+  }
+};
+
+struct TriSoup {
+  std::vector<Tri> tris;      ///< the kept (non-degenerate) triangles; index = Bullet's triangle index
+  std::vector<float> coords;  ///< Bullet's copy, float
+  std::vector<int> indices;
+  std::unique_ptr<btTriangleIndexVertexArray> arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> bvh;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+
+  explicit TriSoup(const TriangleMesh& m) {
+    coords.reserve(m.vertices.size() * 3);
+    for (const Vec3& v : m.vertices)
+      for (int k = 0; k < 3; ++k) coords.push_back(float(v[k]));
+    tris.reserve(m.triangles.size());
+    indices.reserve(m.triangles.size() * 3);
+    for (const auto& t : m.triangles) {
+      Tri tri{{m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]}, Vec3::Zero()};
+      const Vec3 n = (tri.v[1] - tri.v[0]).cross(tri.v[2] - tri.v[0]);
+      const double longest = std::max({(tri.v[1] - tri.v[0]).squaredNorm(), (tri.v[2] - tri.v[1]).squaredNorm(),
+                                       (tri.v[0] - tri.v[2]).squaredNorm()});
+      if (!(n.norm() > magic::kDegenerate * longest)) continue;
+      tri.n = n.normalized();
+      tris.push_back(tri);
+      indices.insert(indices.end(), {t[0], t[1], t[2]});
+    }
+    if (tris.empty()) return;
+    lo = hi = tris.front().v[0];
+    for (const Tri& t : tris)
+      for (const Vec3& v : t.v) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+    arrays = std::make_unique<btTriangleIndexVertexArray>(int(tris.size()), indices.data(), int(3 * sizeof(int)),
+                                                          int(m.vertices.size()), coords.data(),
+                                                          int(3 * sizeof(float)));
+    // Quantized nodes (smaller, faster) hold 21-bit triangle indices.
+    const bool quantize = tris.size() < (std::size_t(1) << 21);
+    bvh = std::make_unique<btBvhTriangleMeshShape>(arrays.get(), quantize, true);
+    bvh->setMargin(0);
+  }
+
+  bool empty() const { return tris.empty(); }
+
+  /// f(const Tri&) -> bool for every candidate triangle overlapping [qlo, qhi], until one returns true.
+  template <class F>
+  bool anyOverlapping(const Vec3& qlo, const Vec3& qhi, F&& f) const {
+    if (tris.empty() || !overlaps(qlo, qhi, lo, hi)) return false;
+    auto g = [&](int i) { return f(tris[i]); };
+    StopCallback<decltype(g)> cb(g);
+    const Vec3 s = Vec3::Constant(magic::kAabbSlack);
+    bvh->getOptimizedBvh()->reportAabbOverlappingNodex(&cb, bt(Vec3(qlo - s)), bt(Vec3(qhi + s)));
+    return cb.hit;
+  }
+};
+
+/// Convex when every vertex lies behind every face plane and the surface is closed (every edge, after welding
+/// equal positions, used by exactly two triangles). Open or inside-out meshes are not convex solids.
+bool isConvexSolid(const TriangleMesh& m) {
+  const double work = double(m.vertices.size()) * double(m.triangles.size());
+  if (m.triangles.size() < 4 || work > magic::kConvexTestBudget) return false;
+  const auto [lo, hi] = m.bounds();
+  const double tol = magic::kConvexTolerance * std::max((hi - lo).norm(), 1e-9);
+  std::map<std::array<double, 3>, int> weld;
+  std::vector<int> id(m.vertices.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    const Vec3& v = m.vertices[i];
+    id[i] = weld.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, int(weld.size())).first->second;
+  }
+  std::map<std::pair<int, int>, int> edges;  // directed edge -> uses
+  double volume = 0;
+  for (const auto& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    const Vec3 n = (b - a).cross(c - a);
+    const double len = n.norm();
+    if (len == 0) continue;
+    const Vec3 u = n / len;
+    for (const Vec3& v : m.vertices)
+      if (u.dot(v - a) > tol) return false;
+    for (int k = 0; k < 3; ++k) ++edges[{id[t[k]], id[t[(k + 1) % 3]]}];
+    volume += a.dot(b.cross(c));
+  }
+  for (const auto& [e, uses] : edges) {
+    if (uses != 1) return false;
+    const auto back = edges.find({e.second, e.first});
+    if (back == edges.end() || back->second != 1) return false;
+  }
+  return volume > 0;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+enum class PartType { Ssv, Box, Convex, Soup };
+
+struct Part {
+  PartType type = PartType::Ssv;
+  Pose local = Pose::Identity();  ///< in the group's frame
+  double radius = 0;              ///< Ssv
+  double halfLength = 0;          ///< Ssv: half the segment, along local Z
+  Vec3 half = Vec3::Zero();       ///< Box
+  Vec3 localLo = Vec3::Zero(), localHi = Vec3::Zero();  ///< bounds in the part's frame (Convex, Soup)
+  const btConvexShape* core = nullptr;  ///< GJK core without margin (all but Soup)
+  const TriSoup* soup = nullptr;        ///< Soup
+};
+
+/// A part placed in some frame (the world, or another part's frame).
+struct Placed {
+  const Part* part = nullptr;
+  Pose T = Pose::Identity();
+  Vec3 p0 = Vec3::Zero(), p1 = Vec3::Zero();  ///< Ssv segment
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+
+  Placed() = default;
+  Placed(const Part& p, const Pose& pose) : part(&p), T(pose) {
+    switch (p.type) {
+      case PartType::Ssv: {
+        const Vec3 axis = T.linear().col(2) * p.halfLength;
+        p0 = T.translation() - axis;
+        p1 = T.translation() + axis;
+        lo = p0.cwiseMin(p1).array() - p.radius;
+        hi = p0.cwiseMax(p1).array() + p.radius;
+        break;
+      }
+      case PartType::Box: {
+        const Vec3 e = T.linear().cwiseAbs() * p.half;
+        lo = T.translation() - e;
+        hi = T.translation() + e;
+        break;
+      }
+      default: std::tie(lo, hi) = movedBox(T, p.localLo, p.localHi);
+    }
+  }
+};
+
+bool soupVsPlaced(const Placed& s, const Placed& q);
+
+/// A placed part against one triangle given in the same frame.
+bool placedVsTriangle(const Placed& q, const Tri& t) {
+  const Part& p = *q.part;
+  switch (p.type) {
+    case PartType::Ssv: return ssvTriangle(q.p0, q.p1, p.radius, t);
+    case PartType::Box: {
+      const Mat3 Rt = q.T.linear().transpose();
+      const Vec3 c = q.T.translation();
+      return boxTriangle(p.half, Rt * (t.v[0] - c), Rt * (t.v[1] - c), Rt * (t.v[2] - c));
+    }
+    case PartType::Convex: {
+      btTriangleShape tri(bt(t.v[0]), bt(t.v[1]), bt(t.v[2]));
+      tri.setMargin(0);
+      btTransform id;
+      id.setIdentity();
+      return gjkTouch(p.core, bt(q.T), 0, &tri, id, 0);
+    }
+    case PartType::Soup: {
+      const Pose inv = q.T.inverse();
+      const Tri local{{inv * t.v[0], inv * t.v[1], inv * t.v[2]}, inv.linear() * t.n};
+      const Vec3 lo = local.v[0].cwiseMin(local.v[1]).cwiseMin(local.v[2]);
+      const Vec3 hi = local.v[0].cwiseMax(local.v[1]).cwiseMax(local.v[2]);
+      return p.soup->anyOverlapping(lo, hi, [&](const Tri& o) { return triTri(local, o); });
+    }
+  }
+  return true;
+}
+
+/// A placed part against every triangle of a soup given in the same frame.
+bool placedVsSoup(const Placed& q, const TriSoup& soup) {
+  return soup.anyOverlapping(q.lo, q.hi, [&](const Tri& t) { return placedVsTriangle(q, t); });
+}
+
+inline double coreRadius(const Part& p) { return p.type == PartType::Ssv ? p.radius : 0.0; }
+
+bool placedVsPlaced(const Placed& a, const Placed& b) {
+  if (!overlaps(a.lo, a.hi, b.lo, b.hi)) return false;
+  const PartType ta = a.part->type, tb = b.part->type;
+  if (ta == PartType::Soup) return soupVsPlaced(a, b);
+  if (tb == PartType::Soup) return soupVsPlaced(b, a);
+  if (ta == PartType::Ssv && tb == PartType::Ssv) {
+    const double r = a.part->radius + b.part->radius;
+    return segSegDist2(a.p0, a.p1, b.p0, b.p1) <= r * r;
+  }
+  if ((ta == PartType::Box && tb == PartType::Ssv) || (ta == PartType::Ssv && tb == PartType::Box)) {
+    const Placed& box = ta == PartType::Box ? a : b;
+    const Placed& ssv = ta == PartType::Box ? b : a;
+    const Pose inv = box.T.inverse();
+    const double r = ssv.part->radius;
+    return segBoxDist2(inv * ssv.p0, inv * ssv.p1, box.part->half) <= r * r;
+  }
+  if (ta == PartType::Box && tb == PartType::Box) {
+    const Mat3 Rt = a.T.linear().transpose();
+    return boxBox(a.part->half, b.part->half, Rt * b.T.linear(), Rt * (b.T.translation() - a.T.translation()));
+  }
+  return gjkTouch(a.part->core, bt(a.T), coreRadius(*a.part), b.part->core, bt(b.T), coreRadius(*b.part));
+}
+
+/// s is a Soup part: q is placed in s's frame and tested against its triangles.
+bool soupVsPlaced(const Placed& s, const Placed& q) {
+  const Placed local(*q.part, s.T.inverse() * q.T);
+  return placedVsSoup(local, *s.part->soup);
+}
+
+struct Group {
+  std::string name;
+  std::vector<Part> parts;
+  std::vector<Placed> placed;  ///< parts in the world, valid when !dirty
+  Pose pose = Pose::Identity();
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< world bounds of all parts
+  bool enabled = true;
+  bool dirty = true;
+  std::unique_ptr<btCompoundShape> compound;   ///< for Bullet's algorithms (allContacts)
+  std::unique_ptr<btCollisionObject> object;
+
+  void update() {
+    if (!dirty) return;
+    dirty = false;
+    placed.clear();
+    for (const Part& p : parts) placed.emplace_back(p, pose * p.local);
+    if (placed.empty()) return;
+    lo = placed.front().lo;
+    hi = placed.front().hi;
+    for (const Placed& q : placed) {
+      lo = lo.cwiseMin(q.lo);
+      hi = hi.cwiseMax(q.hi);
+    }
+  }
+};
+
+/// Keeps the deepest point of each pair Bullet reports.
+struct DeepestCallback : btCollisionWorld::ContactResultCallback {
+  double depth = 0;
+  Vec3 point = Vec3::Zero();
+  bool found = false;
+  double margin = 0;
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    const double d = -double(cp.getDistance());
+    if (d > margin && (!found || d > depth)) {
+      found = true;
+      depth = d;
+      point = 0.5 * (eig(cp.getPositionWorldOnA()) + eig(cp.getPositionWorldOnB()));
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  // Bullet's machinery for allContacts().
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &config};
+  btGImpactCollisionAlgorithm::CreateFunc gimpactCreate;
+
+  TriangleMesh staticMesh;  ///< every addStatic() so far, in the world frame
+  std::unique_ptr<TriSoup> env;
+  std::unique_ptr<btCollisionObject> envObject;
+  bool envDirty = true;
+
+  std::vector<Group> groups;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;  ///< every Bullet shape the groups use
+  std::vector<std::unique_ptr<TriSoup>> soups;
+  std::map<const TriangleMesh*, std::pair<MeshPtr, const Part*>> meshCache;  ///< mesh -> the part made from it
+  std::vector<std::unique_ptr<Part>> meshParts;                              ///< prototypes for the cache
+  std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
+  std::size_t ignoredStride = 0;
+
+  Impl() {
+    btGImpactCollisionAlgorithm::registerAlgorithm(&dispatcher);
+    for (int i = 0; i < MAX_BROADPHASE_COLLISION_TYPES; ++i) {  // registerAlgorithm skips the closest-point table
+      dispatcher.registerClosestPointsCreateFunc(GIMPACT_SHAPE_PROXYTYPE, i, &gimpactCreate);
+      dispatcher.registerClosestPointsCreateFunc(i, GIMPACT_SHAPE_PROXYTYPE, &gimpactCreate);
+    }
+  }
+
+  Group& group(GroupId g) {
+    if (g < 0 || g >= int(groups.size())) throw Error("CollisionWorld: no group " + std::to_string(g));
+    return groups[g];
+  }
+  const Group& group(GroupId g) const { return const_cast<Impl*>(this)->group(g); }
+
+  void finalize() {
+    if (!envDirty) return;
+    envDirty = false;
+    envObject.reset();
+    env = std::make_unique<TriSoup>(staticMesh);
+    if (env->empty()) return;
+    envObject = std::make_unique<btCollisionObject>();
+    envObject->setCollisionShape(env->bvh.get());
+  }
+
+  bool isIgnored(GroupId a, GroupId b) const {
+    return ignored[std::size_t(a) * ignoredStride + std::size_t(b)] != 0;
+  }
+
+  void growIgnored() {
+    const std::size_t n = groups.size();
+    std::vector<std::uint8_t> next(n * n, 0);
+    for (std::size_t i = 0; i < ignoredStride; ++i)
+      for (std::size_t j = 0; j < ignoredStride; ++j) next[i * n + j] = ignored[i * ignoredStride + j];
+    ignored.swap(next);
+    ignoredStride = n;
+  }
+
+  template <class S>
+  S* own(std::unique_ptr<S> s) {
+    S* raw = s.get();
+    shapes.push_back(std::move(s));
+    return raw;
+  }
+
+  /// The part for a mesh shape (convex hull or triangle soup), built once per mesh. Bullet shape in `*bulletShape`.
+  Part meshPart(const MeshPtr& mesh, btCollisionShape** bulletShape) {
+    auto it = meshCache.find(mesh.get());
+    if (it == meshCache.end()) {
+      auto part = std::make_unique<Part>();
+      std::tie(part->localLo, part->localHi) = mesh->bounds();
+      if (isConvexSolid(*mesh)) {
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const Vec3& v : mesh->vertices) hull->addPoint(bt(v), false);
+        hull->recalcLocalAabb();
+        hull->setMargin(0);
+        part->type = PartType::Convex;
+        part->core = own(std::move(hull));
+      } else {
+        soups.push_back(std::make_unique<TriSoup>(*mesh));
+        TriSoup* soup = soups.back().get();
+        if (soup->empty()) throw Error("CollisionWorld: a mesh shape has only degenerate triangles");
+        part->type = PartType::Soup;
+        part->soup = soup;
+        auto gimpact = std::make_unique<btGImpactMeshShape>(soup->arrays.get());
+        gimpact->setMargin(0);
+        gimpact->updateBound();
+        part->core = nullptr;
+        // The GImpact shape is looked up through the cache entry below.
+        gimpactFor[soup] = own(std::move(gimpact));
+      }
+      it = meshCache.emplace(mesh.get(), std::make_pair(mesh, part.get())).first;
+      meshParts.push_back(std::move(part));
+    }
+    const Part& proto = *it->second.second;
+    if (proto.type == PartType::Convex)
+      *bulletShape = const_cast<btConvexShape*>(proto.core);
+    else
+      *bulletShape = gimpactFor.at(proto.soup);
+    return proto;
+  }
+  std::map<const TriSoup*, btCollisionShape*> gimpactFor;
+
+  GroupId addGroup(const std::vector<Shape>& shapes_, const std::string& name) {
+    Group g;
+    g.name = name;
+    g.compound = std::make_unique<btCompoundShape>(false, int(shapes_.size()));
+    for (const Shape& s : shapes_) {
+      Part p;
+      btCollisionShape* bs = nullptr;
+      switch (s.kind) {
+        case Shape::Kind::Sphere:
+        case Shape::Kind::Capsule: {
+          const bool capsule = s.kind == Shape::Kind::Capsule;
+          if (!(s.radius > 0) || (capsule && !(s.length >= 0)))
+            throw Error("CollisionWorld: " + name + ": a sphere or capsule needs radius > 0 and length >= 0");
+          p.type = PartType::Ssv;
+          p.radius = s.radius;
+          p.halfLength = capsule ? s.length / 2 : 0;
+          auto core = std::make_unique<btConvexHullShape>();
+          core->addPoint(btVector3(0, 0, btScalar(-p.halfLength)), false);
+          if (p.halfLength > 0) core->addPoint(btVector3(0, 0, btScalar(p.halfLength)), false);
+          core->recalcLocalAabb();
+          core->setMargin(0);
+          p.core = own(std::move(core));
+          if (capsule)
+            bs = own(std::make_unique<btCapsuleShapeZ>(btScalar(s.radius), btScalar(s.length)));
+          else
+            bs = own(std::make_unique<btSphereShape>(btScalar(s.radius)));
+          break;
+        }
+        case Shape::Kind::Box: {
+          if (!(s.halfExtents.minCoeff() > 0)) throw Error("CollisionWorld: " + name + ": a box needs half extents > 0");
+          p.type = PartType::Box;
+          p.half = s.halfExtents;
+          auto core = std::make_unique<btBoxShape>(bt(s.halfExtents));
+          core->setMargin(0);
+          p.core = own(std::move(core));
+          auto box = std::make_unique<btBoxShape>(bt(s.halfExtents));
+          box->setMargin(std::min(magic::kBulletMargin, btScalar(s.halfExtents.minCoeff() / 2)));
+          bs = own(std::move(box));
+          break;
+        }
+        case Shape::Kind::Cylinder: {
+          if (!(s.radius > 0 && s.length > 0))
+            throw Error("CollisionWorld: " + name + ": a cylinder needs radius > 0 and length > 0");
+          p.type = PartType::Convex;
+          const Vec3 he(s.radius, s.radius, s.length / 2);
+          p.localLo = -he;
+          p.localHi = he;
+          auto core = std::make_unique<btCylinderShapeZ>(bt(he));
+          core->setMargin(0);
+          p.core = own(std::move(core));
+          auto cyl = std::make_unique<btCylinderShapeZ>(bt(he));
+          cyl->setMargin(std::min(magic::kBulletMargin, btScalar(he.minCoeff() / 2)));
+          bs = own(std::move(cyl));
+          break;
+        }
+        case Shape::Kind::Mesh: {
+          if (!s.mesh || s.mesh->triangles.empty()) throw Error("CollisionWorld: " + name + ": a mesh shape has no mesh");
+          p = meshPart(s.mesh, &bs);
+          break;
+        }
+      }
+      p.local = s.offset;
+      g.parts.push_back(p);
+      g.compound->addChildShape(bt(s.offset), bs);
+    }
+    g.object = std::make_unique<btCollisionObject>();
+    g.object->setCollisionShape(g.compound.get());
+    groups.push_back(std::move(g));
+    growIgnored();
+    return GroupId(groups.size() - 1);
+  }
+
+  bool vsEnvironment(Group& g) {
+    if (envDirty) finalize();
+    if (!g.enabled || env->empty()) return false;
+    g.update();
+    if (g.placed.empty() || !overlaps(g.lo, g.hi, env->lo, env->hi)) return false;
+    for (const Placed& q : g.placed)
+      if (placedVsSoup(q, *env)) return true;
+    return false;
+  }
+
+  bool vsGroup(GroupId ia, GroupId ib) {
+    if (ia == ib || isIgnored(ia, ib)) return false;
+    Group &a = groups[ia], &b = groups[ib];
+    if (!a.enabled || !b.enabled) return false;
+    a.update();
+    b.update();
+    if (a.placed.empty() || b.placed.empty() || !overlaps(a.lo, a.hi, b.lo, b.hi)) return false;
+    for (const Placed& qa : a.placed) {
+      if (!overlaps(qa.lo, qa.hi, b.lo, b.hi)) continue;
+      for (const Placed& qb : b.placed)
+        if (placedVsPlaced(qa, qb)) return true;
+    }
+    return false;
+  }
+
+  /// Bullet's deepest contact between two objects (depth > margin), if any.
+  bool bulletContact(btCollisionObject* a, btCollisionObject* b, double margin, Contact& c) {
+    DeepestCallback cb;
+    cb.margin = margin;
+    world.contactPairTest(a, b, cb);
+    if (!cb.found) return false;
+    c.depth = cb.depth;
+    c.point = cb.point;
+    return true;
+  }
+};
+
+CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
+CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::addStatic(const TriangleMesh& mesh, const Pose& pose, const std::string& name) {
+  impl_->staticMesh.append(mesh, pose);
+  impl_->envDirty = true;
+}
+
+void CollisionWorld::finalize() { impl_->finalize(); }
+
+std::size_t CollisionWorld::staticPolygonCount() const { return impl_->staticMesh.polygonCount(); }
+
+GroupId CollisionWorld::addGroup(const std::vector<Shape>& shapes, const std::string& name) {
+  return impl_->addGroup(shapes, name);
+}
+
+int CollisionWorld::numGroups() const { return int(impl_->groups.size()); }
+
+const std::string& CollisionWorld::groupName(GroupId g) const { return impl_->group(g).name; }
+
+void CollisionWorld::setPose(GroupId g, const Pose& pose) {
+  Group& gr = impl_->group(g);
+  gr.pose = pose;
+  gr.dirty = true;
+}
+
+const Pose& CollisionWorld::pose(GroupId g) const { return impl_->group(g).pose; }
+
+void CollisionWorld::setEnabled(GroupId g, bool on) { impl_->group(g).enabled = on; }
+
+void CollisionWorld::ignorePair(GroupId a, GroupId b) {
+  impl_->group(a);
+  impl_->group(b);
+  impl_->ignored[std::size_t(a) * impl_->ignoredStride + std::size_t(b)] = 1;
+  impl_->ignored[std::size_t(b) * impl_->ignoredStride + std::size_t(a)] = 1;
+}
+
+bool CollisionWorld::pairIgnored(GroupId a, GroupId b) const {
+  impl_->group(a);
+  impl_->group(b);
+  return impl_->isIgnored(a, b);
+}
+
+bool CollisionWorld::collidesWithEnvironment(GroupId g) {
+  ++checks_;
+  return impl_->vsEnvironment(impl_->group(g));
+}
+
+bool CollisionWorld::collides(GroupId a, GroupId b) {
+  ++checks_;
+  if (a == kEnvironment) return impl_->vsEnvironment(impl_->group(b));
+  if (b == kEnvironment) return impl_->vsEnvironment(impl_->group(a));
+  impl_->group(a);
+  impl_->group(b);
+  return impl_->vsGroup(a, b);
+}
+
+bool CollisionWorld::anyCollision(const std::vector<GroupId>& groups, const std::vector<GroupId>& others,
+                                  bool selfToo) {
+  ++checks_;
+  for (GroupId g : groups) impl_->group(g);
+  for (GroupId o : others) impl_->group(o);
+  for (GroupId g : groups)
+    if (impl_->vsEnvironment(impl_->groups[g])) return true;
+  for (GroupId g : groups)
+    for (GroupId o : others)
+      if (impl_->vsGroup(g, o)) return true;
+  if (selfToo) {
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      for (std::size_t j = i + 1; j < groups.size(); ++j)
+        if (impl_->vsGroup(groups[i], groups[j])) return true;
+  }
+  return false;
+}
+
+std::vector<Contact> CollisionWorld::allContacts(double margin) {
+  ++checks_;
+  Impl& m = *impl_;
+  m.finalize();
+  std::vector<Contact> out;
+  for (Group& g : m.groups) {
+    g.update();
+    g.object->setWorldTransform(bt(g.pose));
+  }
+  const int n = int(m.groups.size());
+  for (int a = 0; a < n; ++a) {
+    Group& ga = m.groups[a];
+    if (!ga.enabled || ga.placed.empty()) continue;
+    const Vec3 grow = Vec3::Constant(std::max(0.0, -margin));  // a negative margin asks for near misses too
+    if (m.envObject && overlaps(ga.lo - grow, ga.hi + grow, m.env->lo, m.env->hi)) {
+      Contact c;
+      if (m.bulletContact(ga.object.get(), m.envObject.get(), margin, c)) {
+        c.a = a;
+        c.b = kEnvironment;
+        out.push_back(c);
+      }
+    }
+    for (int b = a + 1; b < n; ++b) {
+      Group& gb = m.groups[b];
+      if (!gb.enabled || gb.placed.empty() || m.isIgnored(a, b) || !overlaps(ga.lo - grow, ga.hi + grow, gb.lo, gb.hi))
+        continue;
+      Contact c;
+      if (m.bulletContact(ga.object.get(), gb.object.get(), margin, c)) {
+        c.a = a;
+        c.b = b;
+        out.push_back(c);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace porter
