@@ -1,7 +1,10 @@
 # porter_animation: stage II and III (motion library, locomotion, ik/, tuning, pipeline, export).
 add_library(porter_animation
   animation_module.cpp
+  animation.cpp
   motion/bvh.cpp
+  ik/human_arm_ik.cpp
+  ik/robot_arm_ik.cpp
   motion/clip_analysis.cpp
 )
 target_link_libraries(porter_animation PUBLIC porter_planner PRIVATE Qhull::qhull_r)
