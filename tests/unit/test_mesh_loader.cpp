@@ -312,6 +312,14 @@ TEST(MeshLoader, ColladaUnitAndAxis) {
     EXPECT_TRUE(hasVertex(m, Vec3(0, -0.5, 0)));
   }
   {
+    // X up: the file's +X becomes +Z, its +Y becomes -X (right-handed).
+    MeshLoadReport rep;
+    const TriangleMesh m = loadMesh(dir.write("xup.dae", colladaQuad("centimeter", 0.01, "X_UP")), {}, &rep);
+    EXPECT_EQ(rep.fileUp, UpAxis::X);
+    EXPECT_TRUE(hasVertex(m, Vec3(0, -0.5, 1)));
+    EXPECT_TRUE(hasVertex(m, Vec3(-1, -0.5, 1)));
+  }
+  {
     MeshLoadReport rep;
     const TriangleMesh m = loadMesh(dir.write("inch.dae", colladaQuad("inch", 0.0254, "Z_UP")), {}, &rep);
     EXPECT_TRUE(rep.warnings.empty());
