@@ -14,6 +14,9 @@ add_library(porter_core
   kinematics.cpp
   character.cpp
   shape_json.cpp
+  scene.cpp
+  scene_json.cpp
+  scene_check.cpp
 )
 target_include_directories(porter_core PUBLIC ${PROJECT_SOURCE_DIR} ${BULLET_INCLUDE_DIRS})
 target_link_libraries(porter_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
