@@ -1,0 +1,171 @@
+#include "gui/main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+
+#include "gui/log_panel.hpp"
+#include "gui/scene_file.hpp"
+#include "gui/scene_tree.hpp"
+#include "gui/scene_view.hpp"
+
+namespace porter::gui {
+
+namespace {
+constexpr int kStatusMs = 5000;  // how long transient status-bar messages stay
+}
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName("mainWindow");
+  view_ = new SceneView(this);
+  setCentralWidget(view_);
+  createDocks();
+  createMenus();
+  statusBar()->showMessage(tr("Ready"));
+  resize(1200, 760);
+  updateTitle();
+  log_->info(tr("Porter studio started."));
+}
+
+void MainWindow::createDocks() {
+  auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(content);
+    addDockWidget(area, d);
+    return d;
+  };
+  tree_ = new SceneTree;
+  dock(tr("Scene"), "sceneDock", tree_, Qt::LeftDockWidgetArea);
+
+  // Placeholder until there is a selection to edit.
+  auto* properties = new QWidget;
+  properties->setObjectName("propertiesPanel");
+  auto* form = new QFormLayout(properties);
+  form->addRow(new QLabel(tr("Nothing selected.")));
+  dock(tr("Properties"), "propertiesDock", properties, Qt::LeftDockWidgetArea);
+
+  log_ = new LogPanel;
+  dock(tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->setObjectName("menuFile");
+  file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newScene);
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openWithDialog)->setObjectName("actionOpen");
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { notAvailable(tr("Save")); });
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { notAvailable(tr("Save As")); });
+  recentMenu_ = file->addMenu(tr("&Recent files"));
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  rebuildRecentMenu();  // so the menu is enabled or not from the start
+  file->addSeparator();
+  file->addAction(tr("&Export…"), this, [this] { notAvailable(tr("Export")); });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->setObjectName("menuView");
+  struct Entry {
+    StandardView v;
+    const char* text;
+    const char* name;
+    const char* key;
+  };
+  const Entry entries[] = {{StandardView::Top, QT_TR_NOOP("&Top"), "actionViewTop", "Ctrl+1"},
+                           {StandardView::Front, QT_TR_NOOP("&Front"), "actionViewFront", "Ctrl+2"},
+                           {StandardView::Side, QT_TR_NOOP("&Side"), "actionViewSide", "Ctrl+3"},
+                           {StandardView::Iso, QT_TR_NOOP("&Iso"), "actionViewIso", "Ctrl+4"}};
+  for (const Entry& e : entries) {
+    QAction* a = view->addAction(tr(e.text), QKeySequence(e.key), this, [this, v = e.v] { showStandardView(v); });
+    a->setObjectName(e.name);
+  }
+  view->addSeparator();
+  view->addAction(tr("Frame &all"), QKeySequence("Ctrl+0"), view_, &SceneView::frameAll)
+      ->setObjectName("actionFrameAll");
+  QAction* grid = view->addAction(tr("&Grid and axes"));
+  grid->setObjectName("actionGrid");
+  grid->setCheckable(true);
+  grid->setChecked(true);
+  connect(grid, &QAction::toggled, view_, &SceneView::setDecorationsVisible);
+  view->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Porter studio"), this, [this] {
+    QMessageBox::about(this, tr("About Porter studio"),
+                       tr("<b>Porter studio</b> %1<p>Plans and animates characters that cooperate to carry a bulky "
+                          "object through a cluttered environment (Esteves, Arechavaleta, Pettré, Laumond, "
+                          "ACM TOG 2006).</p>")
+                           .arg(QApplication::applicationVersion()));
+  });
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  for (const QString& path : recent_.files())
+    recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { openScene(path); })->setToolTip(path);
+  if (!recent_.files().isEmpty()) {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("Clear list"), this, [this] { recent_.clear(); });
+  }
+  recentMenu_->setEnabled(!recent_.files().isEmpty());
+}
+
+void MainWindow::notAvailable(const QString& what) {
+  const QString message = tr("%1: not available yet").arg(what);
+  statusBar()->showMessage(message, kStatusMs);
+  log_->info(message);
+}
+
+void MainWindow::updateTitle() {
+  const QString name = currentFile_.isEmpty() ? tr("untitled") : QFileInfo(currentFile_).fileName();
+  setWindowTitle(tr("%1 — Porter studio").arg(name));
+}
+
+void MainWindow::newScene() {
+  currentFile_.clear();
+  view_->setSceneRoot(nullptr);
+  tree_->showPlaceholder();
+  updateTitle();
+  statusBar()->showMessage(tr("New scene"), kStatusMs);
+}
+
+void MainWindow::openWithDialog() {
+  const QString dir = currentFile_.isEmpty() ? QString() : QFileInfo(currentFile_).absolutePath();
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open scene"), dir, tr("Porter scenes (*.json);;All files (*)"));
+  if (!path.isEmpty()) openScene(path);
+}
+
+bool MainWindow::openScene(const QString& path) {
+  const SceneFileResult r = readSceneFile(path);
+  if (!r.ok()) {
+    log_->error(tr("Cannot open scene: %1").arg(r.error));
+    statusBar()->showMessage(tr("Cannot open %1").arg(QFileInfo(path).fileName()), kStatusMs);
+    return false;
+  }
+  currentFile_ = r.path;
+  recent_.add(r.path);
+  tree_->showPlaceholder();
+  updateTitle();
+  log_->info(tr("Opened %1").arg(r.path));
+  log_->warning(tr("Showing scene contents is not available yet."));
+  statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(r.path).fileName()), kStatusMs);
+  return true;
+}
+
+void MainWindow::showStandardView(StandardView v) {
+  view_->setStandardView(v);
+  statusBar()->showMessage(tr("View: %1").arg(QString::fromLatin1(standardViewName(v))), kStatusMs);
+}
+
+}  // namespace porter::gui

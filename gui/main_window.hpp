@@ -1,0 +1,51 @@
+#pragma once
+// The studio's main window: the 3D view in the centre, Scene / Properties / Log docks, File, View and Help menus.
+#include <QMainWindow>
+#include <QString>
+
+#include "gui/recent_files.hpp"
+#include "gui/standard_view.hpp"
+
+class QMenu;
+
+namespace porter::gui {
+
+class LogPanel;
+class SceneTree;
+class SceneView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  SceneView* sceneView() const { return view_; }
+  LogPanel* logPanel() const { return log_; }
+  SceneTree* sceneTree() const { return tree_; }
+  /// Absolute path of the open scene, empty for a new one.
+  const QString& currentFile() const { return currentFile_; }
+
+public slots:
+  /// Reads the scene at `path`. On failure the reason goes to the log in red, the current scene stays
+  /// and false is returned.
+  bool openScene(const QString& path);
+  void newScene();
+  void openWithDialog();
+  void showStandardView(porter::gui::StandardView view);
+
+private:
+  void createMenus();
+  void createDocks();
+  void rebuildRecentMenu();
+  void notAvailable(const QString& what);
+  void updateTitle();
+
+  SceneView* view_ = nullptr;
+  LogPanel* log_ = nullptr;
+  SceneTree* tree_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  RecentFiles recent_;
+  QString currentFile_;
+};
+
+}  // namespace porter::gui

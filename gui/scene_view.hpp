@@ -1,0 +1,77 @@
+#pragma once
+// The 3D view: an osgViewer::Viewer hosted in a QOpenGLWidget through osgViewer::GraphicsWindowEmbedded.
+// OSG renders single-threaded inside paintGL, into the widget's framebuffer object; Qt's input events are
+// forwarded to the embedded window's event queue, where an orbit manipulator (Z up) turns them into camera moves.
+#include <QColor>
+#include <QImage>
+#include <QOpenGLWidget>
+
+#include <osg/Group>
+#include <osg/Matrixd>
+#include <osg/ref_ptr>
+#include <osgGA/OrbitManipulator>
+#include <osgViewer/GraphicsWindow>
+#include <osgViewer/Viewer>
+
+#include "gui/standard_view.hpp"
+
+namespace porter::gui {
+
+class SceneView : public QOpenGLWidget {
+  Q_OBJECT
+public:
+  static constexpr double kFovyDeg = 40.0;  ///< vertical field of view
+
+  explicit SceneView(QWidget* parent = nullptr);
+  ~SceneView() override;
+
+  /// Shows `root` (may be null: nothing) beside the grid and axes. The view keeps a reference.
+  void setSceneRoot(osg::Node* root);
+  osg::Node* sceneRoot() const;
+
+  /// Shows or hides the ground grid and the axes.
+  void setDecorationsVisible(bool visible);
+  bool decorationsVisible() const;
+
+  /// Keeps the viewing direction and moves the camera so the whole scene is in view (the grid's centre
+  /// area when the scene is empty). Also makes that the home position (Space key).
+  void frameAll();
+  /// Looks at the whole scene from a standard direction; also makes that the home position.
+  void setStandardView(porter::gui::StandardView view);
+
+  /// World-to-eye matrix the next frame is drawn with (OSG convention).
+  osg::Matrixd viewMatrix() const;
+  /// Renders a frame now and returns it, in device pixels of the widget (RGB, no alpha).
+  QImage grabImage();
+
+  /// The clear colour.
+  static QColor backgroundColour();
+
+protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void keyReleaseEvent(QKeyEvent* event) override;
+
+private:
+  osgGA::EventQueue* events() const;
+  osg::BoundingSphere sceneBound() const;
+  void placeCamera(const CameraPose& pose);
+  void updateProjection(int w, int h);
+
+  osg::ref_ptr<osgViewer::Viewer> viewer_;
+  osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
+  osg::ref_ptr<osgGA::OrbitManipulator> manipulator_;
+  osg::ref_ptr<osg::Group> root_;         ///< decorations + scene
+  osg::ref_ptr<osg::Group> decorations_;  ///< grid and axes
+  osg::ref_ptr<osg::Group> content_;      ///< holds what setSceneRoot gave, as its only child
+};
+
+}  // namespace porter::gui

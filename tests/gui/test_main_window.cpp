@@ -1,0 +1,116 @@
+// MainWindow: docks and menus exist, View menu clicks move the camera, bad files are reported in red.
+#include <QDockWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBlock>
+
+#include <memory>
+
+#include "gui/log_panel.hpp"
+#include "gui/main_window.hpp"
+#include "gui/scene_tree.hpp"
+#include "gui/scene_view.hpp"
+#include "gui_tests.hpp"
+
+namespace porter::gui::test {
+namespace {
+
+bool same(const osg::Matrixd& a, const osg::Matrixd& b) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (std::abs(a(i, j) - b(i, j)) > 1e-9) return false;
+  return true;
+}
+
+QColor lastLineColour(const LogPanel* log) {
+  const QTextBlock block = log->document()->lastBlock();
+  return block.begin().fragment().charFormat().foreground().color();
+}
+
+class MainWindowTests : public QObject {
+  Q_OBJECT
+  std::unique_ptr<MainWindow> window_;
+
+private slots:
+  void init() {
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(900, 600);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+  void cleanup() { window_.reset(); }
+
+  void opensWithDocksAndMenus() {
+    QVERIFY(window_->isVisible());
+    QStringList docks;
+    for (const QDockWidget* d : window_->findChildren<QDockWidget*>()) docks << d->windowTitle();
+    docks.sort();
+    QCOMPARE(docks, (QStringList{"Log", "Properties", "Scene"}));
+    QCOMPARE(window_->sceneTree()->topLevelItemCount(), 5);
+    QCOMPARE(window_->sceneTree()->topLevelItem(0)->text(0), QString("Environment"));
+    QVERIFY(window_->findChild<QMenu*>("menuFile"));
+    QVERIFY(window_->findChild<QMenu*>("menuView"));
+    QVERIFY(!window_->sceneView()->grabImage().isNull());
+    saveForInspection(window_->grab().toImage(), "studio_window.png");
+  }
+
+  void viewMenuClickMovesTheCamera() {
+    QMenu* menu = window_->findChild<QMenu*>("menuView");
+    QAction* top = window_->findChild<QAction*>("actionViewTop");
+    QVERIFY(menu && top);
+    const osg::Matrixd before = window_->sceneView()->viewMatrix();
+    QMenuBar* bar = window_->menuBar();
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menu->menuAction()).center());
+    QTRY_VERIFY(menu->isVisible());
+    QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(top).center());
+    QTRY_VERIFY(!menu->isVisible());
+    QVERIFY(!same(before, window_->sceneView()->viewMatrix()));
+    QVERIFY(!window_->sceneView()->grabImage().isNull());
+  }
+
+  void missingFileIsARedLogLine() {
+    QVERIFY(!window_->openScene("/nonexistent/porter/scene.json"));
+    QCOMPARE(window_->logPanel()->errorCount(), 1);
+    QCOMPARE(lastLineColour(window_->logPanel()), LogPanel::colour(LogPanel::Level::Error));
+    QVERIFY(window_->logPanel()->document()->lastBlock().text().contains("no such file"));
+    QVERIFY(window_->currentFile().isEmpty());
+    QVERIFY(window_->isVisible());
+  }
+
+  void badJsonIsARedLogLine() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath("bad.json");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{ \"environment\": [1, 2,, ] }");
+    f.close();
+    QVERIFY(!window_->openScene(path));
+    QCOMPARE(window_->logPanel()->errorCount(), 1);
+    QCOMPARE(lastLineColour(window_->logPanel()), LogPanel::colour(LogPanel::Level::Error));
+    QVERIFY(window_->logPanel()->document()->lastBlock().text().contains("bad.json"));
+  }
+
+  void goodJsonBecomesTheCurrentFile() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("ok.json");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{ \"name\": \"empty\" }");
+    f.close();
+    QVERIFY(window_->openScene(path));
+    QCOMPARE(window_->logPanel()->errorCount(), 0);
+    QCOMPARE(window_->currentFile(), QFileInfo(path).absoluteFilePath());
+    QVERIFY(window_->windowTitle().contains("ok.json"));
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<QObject> makeMainWindowTests() { return std::make_unique<MainWindowTests>(); }
+
+}  // namespace porter::gui::test
+
+#include "test_main_window.moc"
