@@ -514,11 +514,13 @@ struct CollisionWorld::Impl {
   std::unique_ptr<btCollisionObject> envObject;
   bool envDirty = true;
 
-  std::vector<Group> groups;
+  // Declared in dependency order, so that users are destroyed before what they point to.
+  std::vector<std::unique_ptr<TriSoup>> soups;            ///< triangles of concave mesh shapes
   std::vector<std::unique_ptr<btCollisionShape>> shapes;  ///< every Bullet shape the groups use
-  std::vector<std::unique_ptr<TriSoup>> soups;
-  std::map<const TriangleMesh*, std::pair<MeshPtr, const Part*>> meshCache;  ///< mesh -> the part made from it
-  std::vector<std::unique_ptr<Part>> meshParts;                              ///< prototypes for the cache
+  std::map<const TriSoup*, btCollisionShape*> gimpactFor;  ///< the GImpact shape of each soup
+  std::vector<std::unique_ptr<Part>> meshParts;           ///< one prototype part per mesh
+  std::map<const TriangleMesh*, std::pair<MeshPtr, const Part*>> meshCache;  ///< mesh -> its prototype
+  std::vector<Group> groups;
   std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
   std::size_t ignoredStride = 0;
 
@@ -588,8 +590,6 @@ struct CollisionWorld::Impl {
         auto gimpact = std::make_unique<btGImpactMeshShape>(soup->arrays.get());
         gimpact->setMargin(0);
         gimpact->updateBound();
-        part->core = nullptr;
-        // The GImpact shape is looked up through the cache entry below.
         gimpactFor[soup] = own(std::move(gimpact));
       }
       it = meshCache.emplace(mesh.get(), std::make_pair(mesh, part.get())).first;
@@ -602,7 +602,6 @@ struct CollisionWorld::Impl {
       *bulletShape = gimpactFor.at(proto.soup);
     return proto;
   }
-  std::map<const TriSoup*, btCollisionShape*> gimpactFor;
 
   GroupId addGroup(const std::vector<Shape>& shapes_, const std::string& name) {
     Group g;
