@@ -12,7 +12,7 @@ add_library(porter_gui STATIC
   log_panel.cpp
   main_window.cpp
   recent_files.cpp
-  scene_file.cpp
+  scene_drawing.cpp
   scene_tree.cpp
   scene_view.cpp
   standard_view.cpp

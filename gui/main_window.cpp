@@ -11,8 +11,13 @@
 #include <QMessageBox>
 #include <QStatusBar>
 
+#include <exception>
+#include <stdexcept>
+
+#include "core/scene.hpp"
+#include "core/scene_json.hpp"
 #include "gui/log_panel.hpp"
-#include "gui/scene_file.hpp"
+#include "gui/scene_drawing.hpp"
 #include "gui/scene_tree.hpp"
 #include "gui/scene_view.hpp"
 
@@ -34,6 +39,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   log_->info(tr("Porter studio started."));
 }
 
+MainWindow::~MainWindow() = default;
+
 void MainWindow::createDocks() {
   auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
@@ -43,7 +50,7 @@ void MainWindow::createDocks() {
     return d;
   };
   tree_ = new SceneTree;
-  dock(tr("Scene"), "sceneDock", tree_, Qt::LeftDockWidgetArea);
+  QDockWidget* sceneDock = dock(tr("Scene"), "sceneDock", tree_, Qt::LeftDockWidgetArea);
 
   // Placeholder until there is a selection to edit.
   auto* properties = new QWidget;
@@ -53,7 +60,10 @@ void MainWindow::createDocks() {
   dock(tr("Properties"), "propertiesDock", properties, Qt::LeftDockWidgetArea);
 
   log_ = new LogPanel;
-  dock(tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
+  QDockWidget* logDock = dock(tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
+  // The 3D view gets most of the window; the docks start narrow.
+  resizeDocks({sceneDock}, {300}, Qt::Horizontal);
+  resizeDocks({logDock}, {130}, Qt::Vertical);
 }
 
 void MainWindow::createMenus() {
@@ -134,6 +144,8 @@ void MainWindow::updateTitle() {
 void MainWindow::newScene() {
   currentFile_.clear();
   view_->setSceneRoot(nullptr);
+  drawing_.reset();
+  scene_.reset();
   tree_->showPlaceholder();
   updateTitle();
   statusBar()->showMessage(tr("New scene"), kStatusMs);
@@ -147,19 +159,33 @@ void MainWindow::openWithDialog() {
 }
 
 bool MainWindow::openScene(const QString& path) {
-  const SceneFileResult r = readSceneFile(path);
-  if (!r.ok()) {
-    log_->error(tr("Cannot open scene: %1").arg(r.error));
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  std::unique_ptr<porter::Scene> scene;
+  std::unique_ptr<SceneDrawing> drawing;
+  try {
+    if (!QFileInfo::exists(absolute)) throw std::runtime_error(absolute.toStdString() + ": no such file");
+    scene = std::make_unique<porter::Scene>(porter::loadScene(absolute.toStdString()));
+    drawing = std::make_unique<SceneDrawing>(*scene);
+  } catch (const std::exception& e) {
+    // porter::Error already names the file and the JSON path of the culprit.
+    log_->error(tr("Cannot open scene: %1").arg(QString::fromStdString(e.what())));
     statusBar()->showMessage(tr("Cannot open %1").arg(QFileInfo(path).fileName()), kStatusMs);
     return false;
   }
-  currentFile_ = r.path;
-  recent_.add(r.path);
-  tree_->showPlaceholder();
+  view_->setSceneRoot(drawing->node());
+  scene_ = std::move(scene);
+  drawing_ = std::move(drawing);
+  currentFile_ = absolute;
+  recent_.add(absolute);
+  tree_->showScene(*scene_);
+  view_->frameAll();
   updateTitle();
-  log_->info(tr("Opened %1").arg(r.path));
-  log_->warning(tr("Showing scene contents is not available yet."));
-  statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(r.path).fileName()), kStatusMs);
+  log_->info(tr("Opened %1: %2 environment items (%3 triangles), %4 characters")
+                 .arg(absolute)
+                 .arg(scene_->environment.size())
+                 .arg(porter::environmentPolygons(*scene_))
+                 .arg(scene_->characters.size()));
+  statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(absolute).fileName()), kStatusMs);
   return true;
 }
 

@@ -3,14 +3,21 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <memory>
+
 #include "gui/recent_files.hpp"
 #include "gui/standard_view.hpp"
 
 class QMenu;
 
+namespace porter {
+struct Scene;
+}
+
 namespace porter::gui {
 
 class LogPanel;
+class SceneDrawing;
 class SceneTree;
 class SceneView;
 
@@ -18,16 +25,19 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
   SceneView* sceneView() const { return view_; }
   LogPanel* logPanel() const { return log_; }
   SceneTree* sceneTree() const { return tree_; }
   /// Absolute path of the open scene, empty for a new one.
   const QString& currentFile() const { return currentFile_; }
+  /// The open scene, null when none is.
+  const porter::Scene* scene() const { return scene_.get(); }
 
 public slots:
-  /// Reads the scene at `path`. On failure the reason goes to the log in red, the current scene stays
-  /// and false is returned.
+  /// Loads the scene file at `path` (porter::loadScene) and shows it. On failure the reason goes to the log
+  /// in red, the current scene stays and false is returned.
   bool openScene(const QString& path);
   void newScene();
   void openWithDialog();
@@ -46,6 +56,8 @@ private:
   QMenu* recentMenu_ = nullptr;
   RecentFiles recent_;
   QString currentFile_;
+  std::unique_ptr<porter::Scene> scene_;
+  std::unique_ptr<SceneDrawing> drawing_;
 };
 
 }  // namespace porter::gui

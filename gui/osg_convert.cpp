@@ -1,5 +1,7 @@
 #include "gui/osg_convert.hpp"
 
+#include <osg/BlendFunc>
+
 #include <string>
 
 #include "core/error.hpp"
@@ -40,9 +42,10 @@ osg::ref_ptr<osg::Geometry> toGeometry(const porter::TriangleMesh& mesh, const o
   g->setColorArray(colours.get(), osg::Array::BIND_OVERALL);
   g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(points->size())));
   if (colour.a() < 1.f) {
-    // Translucent meshes are sorted back to front after the opaque ones.
+    // Translucent meshes are sorted back to front after the opaque ones. They leave the framebuffer's alpha
+    // at 1: Qt composes the QOpenGLWidget's image with that alpha, and anything less shows the window through.
     osg::StateSet* ss = g->getOrCreateStateSet();
-    ss->setMode(GL_BLEND, osg::StateAttribute::ON);
+    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
     ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
   }
   return g;

@@ -1,6 +1,10 @@
 #pragma once
-// The "Scene" dock: the parts of a scene as a tree. A placeholder until core has a Scene to list.
+// The "Scene" dock: the parts of a scene as a tree (Environment, Object, Characters, Start, Goal).
 #include <QTreeWidget>
+
+namespace porter {
+struct Scene;
+}
 
 namespace porter::gui {
 
@@ -8,9 +12,14 @@ class SceneTree : public QTreeWidget {
   Q_OBJECT
 public:
   explicit SceneTree(QWidget* parent = nullptr);
-  /// Back to the empty top-level items: Environment, Object, Characters, Start, Goal.
+  /// The five top-level items, empty.
   /// (Not called reset(): that would override QAbstractItemView's virtual slot, which clear() calls.)
   void showPlaceholder();
+  /// The five top-level items filled from `scene`.
+  void showScene(const porter::Scene& scene);
+
+private:
+  QTreeWidgetItem* top(int i) const { return topLevelItem(i); }
 };
 
 }  // namespace porter::gui

@@ -8,6 +8,7 @@
 #include <osg/Material>
 
 #include <algorithm>
+#include <cmath>
 
 #include "gui/view_decorations.hpp"
 
@@ -78,7 +79,7 @@ SceneView::SceneView(QWidget* parent)
   setMinimumSize(64, 64);
 
   decorations_->setName("decorations");
-  decorations_->addChild(makeGroundGrid());
+  decorations_->addChild(makeGroundGrid());  // child 0: replaced to fit each scene
   decorations_->addChild(makeAxes());
   content_->setName("scene");
   root_->addChild(decorations_);
@@ -134,6 +135,15 @@ osg::Node* SceneView::sceneRoot() const {
 void SceneView::setSceneRoot(osg::Node* root) {
   content_->removeChildren(0, content_->getNumChildren());
   if (root) content_->addChild(root);
+  // The grid reaches past the scene's footprint, in whole multiples of the major spacing.
+  GroundGridDef grid;
+  const osg::BoundingSphere b = content_->getBound();
+  if (b.valid()) {
+    const double reach = std::max(std::abs(b.center().x()), std::abs(b.center().y())) + b.radius();
+    const double major = grid.step * grid.majorEvery;
+    grid.halfSize = std::max(grid.halfSize, std::ceil(reach / major) * major);
+  }
+  decorations_->setChild(0, makeGroundGrid(grid));
   update();
 }
 

@@ -24,6 +24,17 @@ bool same(const osg::Matrixd& a, const osg::Matrixd& b) {
   return true;
 }
 
+// A wall, a crate and one mannequin: the smallest scene that exercises every part of the drawing.
+const char* const kSmallScene = R"({
+  "name": "small",
+  "environment": [{"name": "wall", "xyz": [2.5, 0, 0],
+                   "shapes": [{"type": "box", "half_extents": [0.1, 1.5, 1], "xyz": [0, 0, 1]}]}],
+  "characters": [{"name": "m1", "type": "mannequin"}],
+  "object": {"name": "crate", "shapes": [{"type": "box", "half_extents": [0.3, 0.2, 0.15]}], "grasps": []},
+  "start": {"object": {"xyz": [0.5, 0, 1]}, "characters": {"m1": [0, 0, 0]}},
+  "goal": {"object": {"xyz": [3.5, 1, 1]}, "characters": {"m1": [3, 1, 0]}}
+})";
+
 QColor lastLineColour(const LogPanel* log) {
   const QTextBlock block = log->document()->lastBlock();
   return block.begin().fragment().charFormat().foreground().color();
@@ -93,17 +104,26 @@ private slots:
     QVERIFY(window_->logPanel()->document()->lastBlock().text().contains("bad.json"));
   }
 
-  void goodJsonBecomesTheCurrentFile() {
+  void goodSceneIsShownAndListed() {
     QTemporaryDir dir;
-    const QString path = dir.filePath("ok.json");
+    const QString path = dir.filePath("small.json");
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("{ \"name\": \"empty\" }");
+    f.write(kSmallScene);
     f.close();
+    window_->sceneView()->setDecorationsVisible(false);
     QVERIFY(window_->openScene(path));
     QCOMPARE(window_->logPanel()->errorCount(), 0);
     QCOMPARE(window_->currentFile(), QFileInfo(path).absoluteFilePath());
-    QVERIFY(window_->windowTitle().contains("ok.json"));
+    QVERIFY(window_->windowTitle().contains("small.json"));
+    QVERIFY(window_->scene());
+    QCOMPARE(window_->sceneTree()->topLevelItem(0)->childCount(), 1);  // the wall
+    QCOMPARE(window_->sceneTree()->topLevelItem(2)->childCount(), 1);  // the mannequin
+    const QImage img = window_->sceneView()->grabImage();
+    const double covered = double(countDiffering(img, SceneView::backgroundColour())) / (img.width() * img.height());
+    QVERIFY2(covered > 0.05, qPrintable(QString("scene covers %1").arg(covered)));
+    window_->sceneView()->setDecorationsVisible(true);
+    saveForInspection(window_->grab().toImage(), "studio_scene_window.png");
   }
 };
 

@@ -1,0 +1,75 @@
+#include "gui/scene_drawing.hpp"
+
+#include <osg/Depth>
+#include <osg/Geode>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "gui/osg_convert.hpp"
+
+namespace porter::gui {
+
+namespace {
+
+// One colour per role, so that the environment, the object and the characters read apart at a glance.
+const osg::Vec4 kEnvironmentColour(0.78f, 0.76f, 0.72f, 1.f);
+const osg::Vec4 kObjectColour(0.90f, 0.55f, 0.15f, 1.f);
+const osg::Vec4 kGoalColour(0.25f, 0.75f, 0.35f, 0.35f);
+const osg::Vec4 kMannequinColour(0.35f, 0.55f, 0.85f, 1.f);
+const osg::Vec4 kRobotColour(0.55f, 0.57f, 0.62f, 1.f);
+
+osg::ref_ptr<osg::MatrixTransform> meshNode(const porter::TriangleMesh& mesh, const osg::Vec4& colour,
+                                            const porter::Pose& pose, const std::string& name) {
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  geode->addDrawable(toGeometry(mesh, colour));
+  osg::ref_ptr<osg::MatrixTransform> t = new osg::MatrixTransform(toMatrix(pose));
+  t->setName(name);
+  t->addChild(geode);
+  return t;
+}
+
+}  // namespace
+
+SceneDrawing::SceneDrawing(const porter::Scene& scene) : root_(new osg::Group) {
+  root_->setName(scene.name);
+  osg::ref_ptr<osg::Group> environment = new osg::Group;
+  environment->setName("environment");
+  for (const porter::EnvironmentItem& item : scene.environment)
+    if (item.mesh) environment->addChild(meshNode(*item.mesh, kEnvironmentColour, item.pose, item.name));
+  root_->addChild(environment);
+
+  if (scene.object.mesh) {
+    object_ = meshNode(*scene.object.mesh, kObjectColour, objectPose(scene.start.object), scene.object.name);
+    root_->addChild(object_);
+    osg::ref_ptr<osg::MatrixTransform> goal =
+        meshNode(*scene.object.mesh, kGoalColour, objectPose(scene.goal.object), scene.object.name + " (goal)");
+    // The ghost must not hide what stands behind it.
+    goal->getOrCreateStateSet()->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0, 1, false));
+    root_->addChild(goal);
+  }
+
+  for (const porter::CharacterInstance& ci : scene.characters) {
+    if (!ci.character)
+      throw porter::Error(scene.sourceFile, "character '" + ci.name + "'", "not loaded (call loadSceneAssets)");
+    const porter::Character& c = *ci.character;
+    const osg::Vec4& colour = c.kind == porter::CharacterKind::Robot ? kRobotColour : kMannequinColour;
+    characters_.push_back(std::make_unique<CharacterNode>(c.model, colour));
+    characters_.back()->node()->setName(ci.name);
+    rest_.push_back(c.rest.size() == c.model.nq() ? c.rest : c.model.neutral());
+    root_->addChild(characters_.back()->node());
+  }
+  show(scene.start);
+}
+
+SceneDrawing::~SceneDrawing() = default;
+
+void SceneDrawing::show(const porter::SceneConfig& c) {
+  if (c.bases.size() != characters_.size())
+    throw porter::Error("", "", "configuration has " + std::to_string(c.bases.size()) + " character bases, the scene " +
+                                    std::to_string(characters_.size()) + " characters");
+  if (object_) object_->setMatrix(toMatrix(objectPose(c.object)));
+  for (std::size_t i = 0; i < characters_.size(); ++i) characters_[i]->update(rest_[i], basePose(c.bases[i]));
+}
+
+}  // namespace porter::gui
