@@ -3,6 +3,8 @@ add_library(porter_animation
   animation_module.cpp
   animation.cpp
   motion/bvh.cpp
+  export/gltf_export.cpp
+  export/bvh_export.cpp
   ik/human_arm_ik.cpp
   ik/robot_arm_ik.cpp
   motion/clip_analysis.cpp

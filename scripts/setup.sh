@@ -7,13 +7,14 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   qt6-base-dev libqt6opengl6-dev libopenscenegraph-dev libgl-dev libegl-dev
   xvfb xauth fonts-dejavu-core
+  nodejs $(command -v npm >/dev/null || echo npm)  # NodeSource's nodejs bundles npm and conflicts with Debian's
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+  exec bash "$(dirname "${BASH_SOURCE[0]}")/setup_node.sh"  # Node tools (glTF validator)
 fi
 echo "porter setup: installing ${missing[*]}"
 SUDO=""
@@ -21,3 +22,4 @@ SUDO=""
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+bash "$(dirname "${BASH_SOURCE[0]}")/setup_node.sh"  # Node tools (glTF validator)
