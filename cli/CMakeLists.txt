@@ -6,3 +6,7 @@ add_executable(porter
 )
 target_link_libraries(porter PRIVATE porter_animation)
 target_compile_definitions(porter PRIVATE PORTER_VERSION="${PROJECT_VERSION}")
+
+# Regenerates data/scenes/*.json from core/scene_builder.
+add_executable(porter_make_scenes make_scenes.cpp)
+target_link_libraries(porter_make_scenes PRIVATE porter_core)

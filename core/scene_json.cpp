@@ -1,11 +1,15 @@
 #include "core/scene_json.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/json_reader.hpp"
@@ -272,9 +276,12 @@ Scene readScene(const json& doc, const std::string& file) {
 
 // ---------------------------------------------------------------------------------------------- writing
 
-/// Rounded to 1e-9 so that files read well (0.3, not 0.30000000000000004) and -0 becomes 0.
+/// Rounded to 9 decimals so that files read well (0.3, not 0.30000000000000004) and -0 becomes 0. Going through
+/// the decimal text gives the double nearest to it, which prints back as that short decimal.
 double r9(double v) {
-  const double r = std::round(v * 1e9) / 1e9;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9f", v);
+  const double r = std::strtod(buf, nullptr);
   return r == 0 ? 0.0 : r;
 }
 
@@ -357,14 +364,17 @@ json writeConfig(const Scene& s, const SceneConfig& c) {
   return {{"object", o}, {"characters", ch}};
 }
 
-// Key order in the written file: identity first, the bulky environment last; others alphabetically.
+// Key order in the written file: identity first, placement after the dimensions, the bulky lists last;
+// the rest alphabetically in between.
 int keyRank(const std::string& k) {
-  static const char* order[] = {"format", "version", "name", "type", "description", "doc", "character", "arm",
-                                "parameters", "characters", "object", "constraints", "start", "goal",
-                                "environment"};
-  for (int i = 0; i < static_cast<int>(std::size(order)); ++i)
-    if (k == order[i]) return i;
-  return static_cast<int>(std::size(order)) - 1;  // before "environment"
+  static const char* first[] = {"format", "version", "name", "type", "description", "doc", "character", "arm"};
+  static const char* last[] = {"xyz", "rpy", "count", "step", "parameters", "characters", "object", "constraints",
+                               "grasps", "shapes", "start", "goal", "environment"};
+  for (int i = 0; i < static_cast<int>(std::size(first)); ++i)
+    if (k == first[i]) return i;
+  for (int i = 0; i < static_cast<int>(std::size(last)); ++i)
+    if (k == last[i]) return 100 + i;
+  return 50;
 }
 
 std::vector<std::string> orderedKeys(const json& j) {
@@ -393,12 +403,21 @@ std::string compactDump(const json& j) {
     for (std::size_t i = 0; i < j.size(); ++i) s += (i ? ", " : "") + compactDump(j[i]);
     return s + "]";
   }
+  if (j.is_number_float()) {
+    // Shortest text that reads back as the same double (nlohmann's Grisu2 is not always the shortest).
+    char buf[32];
+    const double v = j.get<double>();
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    std::string t(buf, end);
+    if (t.find_first_of(".e") == std::string::npos) t += ".0";
+    return t;
+  }
   return j.dump();
 }
 
 /// Pretty printing that keeps what fits (a shape, a pose, a base) on one line.
 void print(std::string& out, const json& j, std::size_t indent) {
-  constexpr std::size_t kWidth = 118;
+  constexpr std::size_t kWidth = 150;
   std::string compact = compactDump(j);
   if (!j.is_structured() || j.empty() || compact.size() + indent <= kWidth) {
     out += compact;
@@ -427,11 +446,37 @@ void print(std::string& out, const json& j, std::size_t indent) {
 
 }  // namespace
 
-Scene parseScene(const std::string& text, const std::string& name) {
-  return readScene(JsonNode::parseText(text, name), name);
+namespace {
+
+/// JsonNode::parseText, plus the errors nlohmann reports outside parse_error (a number literal that overflows a
+/// double: "1e999"), located by their literal.
+json parseDocument(const std::string& text, const std::string& name) {
+  try {
+    return JsonNode::parseText(text, name);
+  } catch (const json::exception& e) {
+    const std::string what = e.what();
+    std::string where;
+    const auto q0 = what.find('\''), q1 = q0 == std::string::npos ? q0 : what.find('\'', q0 + 1);
+    if (q1 != std::string::npos) {
+      const auto at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
+      if (at != std::string::npos) where = "line " + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n'));
+    }
+    const auto p = what.find("] ");
+    throw Error(name, where, (p == std::string::npos ? what : what.substr(p + 2)) + " (expected a finite number)");
+  }
 }
 
-Scene loadScene(const std::string& path) { return readScene(JsonNode::parseFile(path), path); }
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& name) { return readScene(parseDocument(text, name), name); }
+
+Scene loadScene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "", "cannot open the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return readScene(parseDocument(ss.str(), path), path);
+}
 
 json sceneToJson(const Scene& s) {
   json j;

@@ -4,6 +4,8 @@ add_executable(porter_unit_core
   test_joint.cpp
   test_kinematics.cpp
   test_character.cpp
+  test_scene_json.cpp
+  test_scenes.cpp
   test_primitives.cpp
   test_mesh_loader.cpp
   test_collision_world.cpp
