@@ -105,6 +105,15 @@ void MainWindow::createMenus() {
   grid->setCheckable(true);
   grid->setChecked(true);
   connect(grid, &QAction::toggled, view_, &SceneView::setDecorationsVisible);
+  cutAway_ = view->addAction(tr("&Cut away above the characters"));
+  cutAway_->setObjectName("actionCutAway");
+  cutAway_->setCheckable(true);
+  cutAway_->setChecked(true);
+  connect(cutAway_, &QAction::toggled, this, [this](bool on) {
+    if (!drawing_) return;
+    drawing_->setCutAway(on);
+    view_->update();
+  });
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
@@ -172,6 +181,7 @@ bool MainWindow::openScene(const QString& path) {
     statusBar()->showMessage(tr("Cannot open %1").arg(QFileInfo(path).fileName()), kStatusMs);
     return false;
   }
+  drawing->setCutAway(cutAway_->isChecked());
   view_->setSceneRoot(drawing->node());
   scene_ = std::move(scene);
   drawing_ = std::move(drawing);
@@ -185,6 +195,7 @@ bool MainWindow::openScene(const QString& path) {
                  .arg(scene_->environment.size())
                  .arg(porter::environmentPolygons(*scene_))
                  .arg(scene_->characters.size()));
+  log_->info(tr("View > Cut away hides the environment above %1 m.").arg(drawing_->cutHeight(), 0, 'f', 2));
   statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(absolute).fileName()), kStatusMs);
   return true;
 }

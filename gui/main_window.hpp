@@ -8,6 +8,7 @@
 #include "gui/recent_files.hpp"
 #include "gui/standard_view.hpp"
 
+class QAction;
 class QMenu;
 
 namespace porter {
@@ -54,6 +55,7 @@ private:
   LogPanel* log_ = nullptr;
   SceneTree* tree_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QAction* cutAway_ = nullptr;
   RecentFiles recent_;
   QString currentFile_;
   std::unique_ptr<porter::Scene> scene_;

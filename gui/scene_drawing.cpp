@@ -3,6 +3,7 @@
 #include <osg/Depth>
 #include <osg/Geode>
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.hpp"
@@ -18,6 +19,8 @@ const osg::Vec4 kObjectColour(0.90f, 0.55f, 0.15f, 1.f);
 const osg::Vec4 kGoalColour(0.25f, 0.75f, 0.35f, 0.35f);
 const osg::Vec4 kMannequinColour(0.35f, 0.55f, 0.85f, 1.f);
 const osg::Vec4 kRobotColour(0.55f, 0.57f, 0.62f, 1.f);
+// Headroom kept above the tallest thing that moves when the environment is cut away, metres.
+constexpr double kCutMargin = 0.3;
 
 osg::ref_ptr<osg::MatrixTransform> meshNode(const porter::TriangleMesh& mesh, const osg::Vec4& colour,
                                             const porter::Pose& pose, const std::string& name) {
@@ -31,13 +34,12 @@ osg::ref_ptr<osg::MatrixTransform> meshNode(const porter::TriangleMesh& mesh, co
 
 }  // namespace
 
-SceneDrawing::SceneDrawing(const porter::Scene& scene) : root_(new osg::Group) {
+SceneDrawing::SceneDrawing(const porter::Scene& scene) : root_(new osg::Group), cut_(new osg::ClipNode) {
   root_->setName(scene.name);
-  osg::ref_ptr<osg::Group> environment = new osg::Group;
-  environment->setName("environment");
+  cut_->setName("environment");
   for (const porter::EnvironmentItem& item : scene.environment)
-    if (item.mesh) environment->addChild(meshNode(*item.mesh, kEnvironmentColour, item.pose, item.name));
-  root_->addChild(environment);
+    if (item.mesh) cut_->addChild(meshNode(*item.mesh, kEnvironmentColour, item.pose, item.name));
+  root_->addChild(cut_);
 
   if (scene.object.mesh) {
     object_ = meshNode(*scene.object.mesh, kObjectColour, objectPose(scene.start.object), scene.object.name);
@@ -49,6 +51,12 @@ SceneDrawing::SceneDrawing(const porter::Scene& scene) : root_(new osg::Group) {
     root_->addChild(goal);
   }
 
+  if (scene.object.mesh) {
+    for (const porter::SceneConfig* c : {&scene.start, &scene.goal}) {
+      const porter::Pose pose = objectPose(c->object);
+      for (const porter::Vec3& v : scene.object.mesh->vertices) cutHeight_ = std::max(cutHeight_, (pose * v).z());
+    }
+  }
   for (const porter::CharacterInstance& ci : scene.characters) {
     if (!ci.character)
       throw porter::Error(scene.sourceFile, "character '" + ci.name + "'", "not loaded (call loadSceneAssets)");
@@ -58,8 +66,17 @@ SceneDrawing::SceneDrawing(const porter::Scene& scene) : root_(new osg::Group) {
     characters_.back()->node()->setName(ci.name);
     rest_.push_back(c.rest.size() == c.model.nq() ? c.rest : c.model.neutral());
     root_->addChild(characters_.back()->node());
+    cutHeight_ = std::max(cutHeight_, c.height);
   }
+  cutHeight_ += kCutMargin;
+  setCutAway(true);
   show(scene.start);
+}
+
+void SceneDrawing::setCutAway(bool on) {
+  cut_->removeClipPlane(0u);
+  // Keeps z <= cutHeight: the plane (0, 0, -1, h) is >= 0 below h.
+  if (on) cut_->addClipPlane(new osg::ClipPlane(0, 0.0, 0.0, -1.0, cutHeight_));
 }
 
 SceneDrawing::~SceneDrawing() = default;

@@ -1,6 +1,8 @@
 #pragma once
 // The drawing of a whole porter::Scene: environment items, the carried object and every character, placed at
-// one reduced configuration, plus a translucent ghost of the object at the goal.
+// one reduced configuration, plus a translucent ghost of the object at the goal. Indoor scenes have ceilings
+// that hide everything from a viewpoint outside, so the environment can be cut away above the characters.
+#include <osg/ClipNode>
 #include <osg/Group>
 #include <osg/MatrixTransform>
 #include <osg/ref_ptr>
@@ -24,8 +26,17 @@ public:
   /// per character. Throws porter::Error when it does not.
   void show(const porter::SceneConfig& c);
 
+  /// Hides (true) or shows the environment above cutHeight(). Starts cut away.
+  void setCutAway(bool on);
+  bool cutAway() const { return cut_->getNumClipPlanes() > 0; }
+  /// Metres above the floor: a little over the tallest character and the highest point of the object at
+  /// start and goal.
+  double cutHeight() const { return cutHeight_; }
+
 private:
   osg::ref_ptr<osg::Group> root_;
+  osg::ref_ptr<osg::ClipNode> cut_;  ///< holds the environment
+  double cutHeight_ = 0;
   osg::ref_ptr<osg::MatrixTransform> object_;
   std::vector<std::unique_ptr<CharacterNode>> characters_;
   std::vector<porter::VecX> rest_;  ///< rest configuration per character

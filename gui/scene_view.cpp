@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QWheelEvent>
 
+#include <osg/ComputeBoundsVisitor>
 #include <osg/LightModel>
 #include <osg/Material>
 
@@ -18,8 +19,8 @@ namespace {
 
 // Near and far are recomputed by OSG every frame from the scene's bounds; these only seed the projection.
 constexpr double kNear = 0.05, kFar = 1000.0;
-// Radius framed when the scene is empty: the middle of the grid.
-constexpr double kEmptySceneRadius = 3.0;
+// Half size of the floor area framed when the scene is empty: the middle of the grid, metres.
+constexpr double kEmptySceneHalfSize = 3.0;
 
 unsigned int osgButton(Qt::MouseButton b) {
   switch (b) {
@@ -154,9 +155,12 @@ void SceneView::setDecorationsVisible(bool visible) {
 
 bool SceneView::decorationsVisible() const { return decorations_->getNodeMask() != 0; }
 
-osg::BoundingSphere SceneView::sceneBound() const {
-  osg::BoundingSphere b = content_->getBound();
-  if (!b.valid() || b.radius() <= 0) b = osg::BoundingSphere(osg::Vec3(0, 0, 0), kEmptySceneRadius);
+osg::BoundingBox SceneView::sceneBound() const {
+  osg::ComputeBoundsVisitor visitor;
+  content_->accept(visitor);
+  osg::BoundingBox b = visitor.getBoundingBox();
+  if (!b.valid()) b = osg::BoundingBox(-kEmptySceneHalfSize, -kEmptySceneHalfSize, 0, kEmptySceneHalfSize,
+                                       kEmptySceneHalfSize, 0);
   return b;
 }
 
@@ -170,7 +174,7 @@ void SceneView::frameAll() {
   osg::Vec3d eye, center, up;
   manipulator_->getTransformation(eye, center, up);
   const double aspect = double(std::max(width(), 1)) / std::max(height(), 1);
-  placeCamera(frameSphere(sceneBound(), eye - center, up, kFovyDeg, aspect));
+  placeCamera(frameBox(sceneBound(), eye - center, up, kFovyDeg, aspect));
 }
 
 void SceneView::setStandardView(StandardView view) {

@@ -62,7 +62,7 @@ protected:
 
 private:
   osgGA::EventQueue* events() const;
-  osg::BoundingSphere sceneBound() const;
+  osg::BoundingBox sceneBound() const;
   void placeCamera(const CameraPose& pose);
   void updateProjection(int w, int h);
 

@@ -6,10 +6,10 @@
 namespace porter::gui {
 
 namespace {
-// Leaves a little air around the framed sphere.
-constexpr double kFrameMargin = 1.1;
-// A sphere of zero radius (a single point) still gets a usable distance.
-constexpr double kMinRadius = 0.5;
+// Leaves a little air around the framed box.
+constexpr double kFrameMargin = 1.08;
+// A box of zero size (a single point) is framed as this much around it, metres.
+constexpr double kMinHalfSize = 0.25;
 }  // namespace
 
 const char* standardViewName(StandardView v) {
@@ -22,31 +22,39 @@ const char* standardViewName(StandardView v) {
   return "?";
 }
 
-CameraPose frameSphere(const osg::BoundingSphere& sphere, const osg::Vec3d& towardsEye, const osg::Vec3d& up,
-                       double fovyDeg, double aspect) {
-  const double radius = std::max(static_cast<double>(sphere.radius()), kMinRadius);
-  const double halfFovy = 0.5 * fovyDeg * M_PI / 180.0;
-  const double halfFovx = std::atan(std::tan(halfFovy) * std::max(aspect, 1e-3));
-  const double distance = kFrameMargin * radius / std::sin(std::min(halfFovy, halfFovx));
-  osg::Vec3d dir = towardsEye;
-  dir.normalize();
-  osg::Vec3d u = up;
-  u.normalize();
-  const osg::Vec3d center = sphere.center();
-  return {center + dir * distance, center, u};
+CameraPose frameBox(const osg::BoundingBox& box, const osg::Vec3d& towardsEye, const osg::Vec3d& up, double fovyDeg,
+                    double aspect) {
+  osg::Vec3d back = towardsEye;  // from the centre towards the eye
+  back.normalize();
+  osg::Vec3d right = up ^ back;  // eye frame: right, upward, back (right-handed)
+  right.normalize();
+  const osg::Vec3d upward = back ^ right;
+
+  const osg::Vec3d center = box.center();
+  const osg::Vec3d half = osg::Vec3d(std::max<double>(0.5 * (box.xMax() - box.xMin()), kMinHalfSize),
+                                     std::max<double>(0.5 * (box.yMax() - box.yMin()), kMinHalfSize),
+                                     std::max<double>(0.5 * (box.zMax() - box.zMin()), kMinHalfSize));
+  const double tanY = std::tan(0.5 * fovyDeg * M_PI / 180.0);
+  const double tanX = tanY * std::max(aspect, 1e-3);
+  // A corner c (relative to the centre) is in view from distance d when |c.right| <= tanX (d - c.back) and
+  // |c.upward| <= tanY (d - c.back); the nearest such d over all corners frames the box.
+  double distance = 0;
+  for (int i = 0; i < 8; ++i) {
+    const osg::Vec3d c((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(), (i & 4) ? half.z() : -half.z());
+    distance = std::max(distance, c * back + std::abs(c * right) / tanX);
+    distance = std::max(distance, c * back + std::abs(c * upward) / tanY);
+  }
+  return {center + back * (kFrameMargin * distance), center, upward};
 }
 
-CameraPose standardViewPose(StandardView v, const osg::BoundingSphere& sphere, double fovyDeg, double aspect) {
+CameraPose standardViewPose(StandardView v, const osg::BoundingBox& box, double fovyDeg, double aspect) {
   switch (v) {
-    case StandardView::Top: return frameSphere(sphere, {0, 0, 1}, {0, 1, 0}, fovyDeg, aspect);
-    case StandardView::Front: return frameSphere(sphere, {0, -1, 0}, {0, 0, 1}, fovyDeg, aspect);
-    case StandardView::Side: return frameSphere(sphere, {1, 0, 0}, {0, 0, 1}, fovyDeg, aspect);
+    case StandardView::Top: return frameBox(box, {0, 0, 1}, {0, 1, 0}, fovyDeg, aspect);
+    case StandardView::Front: return frameBox(box, {0, -1, 0}, {0, 0, 1}, fovyDeg, aspect);
+    case StandardView::Side: return frameBox(box, {1, 0, 0}, {0, 0, 1}, fovyDeg, aspect);
     case StandardView::Iso: break;
   }
-  // Up made orthogonal to the view direction so a CameraPose is always a proper camera frame.
-  const osg::Vec3d dir(1, -1, 1);
-  osg::Vec3d up = osg::Vec3d(0, 0, 1) - dir * ((osg::Vec3d(0, 0, 1) * dir) / dir.length2());
-  return frameSphere(sphere, dir, up, fovyDeg, aspect);
+  return frameBox(box, {1, -1, 1}, {0, 0, 1}, fovyDeg, aspect);
 }
 
 }  // namespace porter::gui

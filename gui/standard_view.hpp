@@ -1,6 +1,6 @@
 #pragma once
-// Standard camera views of a Z-up world and the camera placement that frames a bounding sphere.
-#include <osg/BoundingSphere>
+// Standard camera views of a Z-up world and the camera placement that frames a bounding box.
+#include <osg/BoundingBox>
 #include <osg/Vec3d>
 
 namespace porter::gui {
@@ -16,12 +16,13 @@ struct CameraPose {
   osg::Vec3d eye, center, up;
 };
 
-/// Camera on the line through the sphere's centre along `towardsEye` (world, need not be unit), far enough
-/// that the sphere fits a perspective view of vertical field `fovyDeg` (degrees) and width/height `aspect`.
-CameraPose frameSphere(const osg::BoundingSphere& sphere, const osg::Vec3d& towardsEye, const osg::Vec3d& up,
-                       double fovyDeg, double aspect);
+/// Camera looking at the box's centre from direction `towardsEye` (world, need not be unit), as close as it can
+/// be with every corner of the box inside a perspective view of vertical field `fovyDeg` (degrees) and
+/// width/height `aspect`, plus a small margin. `up` need not be orthogonal to the view direction.
+CameraPose frameBox(const osg::BoundingBox& box, const osg::Vec3d& towardsEye, const osg::Vec3d& up, double fovyDeg,
+                    double aspect);
 
-/// The camera of standard view v framing `sphere`.
-CameraPose standardViewPose(StandardView v, const osg::BoundingSphere& sphere, double fovyDeg, double aspect);
+/// The camera of standard view v framing `box`.
+CameraPose standardViewPose(StandardView v, const osg::BoundingBox& box, double fovyDeg, double aspect);
 
 }  // namespace porter::gui

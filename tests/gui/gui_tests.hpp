@@ -13,6 +13,12 @@ std::unique_ptr<QObject> makeCharacterNodeTests();
 std::unique_ptr<QObject> makeSceneViewTests();
 std::unique_ptr<QObject> makeMainWindowTests();
 std::unique_ptr<QObject> makeCommandLineTests();
+std::unique_ptr<QObject> makeSceneDrawingTests();
+std::unique_ptr<QObject> makeStandardViewTests();
+
+/// A scene file's text: a wall, a crate and one mannequin, the smallest scene that exercises every part of
+/// the drawing. The crate starts at (0.5, 0, 1) and ends at (3.5, 1, 1).
+extern const char* const kSmallScene;
 
 /// Pixels whose red, green or blue differs from `colour` by more than `tolerance`.
 int countDiffering(const QImage& image, const QColor& colour, int tolerance = 3);

@@ -15,6 +15,16 @@
 
 namespace porter::gui::test {
 
+const char* const kSmallScene = R"({
+  "name": "small",
+  "environment": [{"name": "wall", "xyz": [2.5, 0, 0],
+                   "shapes": [{"type": "box", "half_extents": [0.1, 1.5, 1], "xyz": [0, 0, 1]}]}],
+  "characters": [{"name": "m1", "type": "mannequin"}],
+  "object": {"name": "crate", "shapes": [{"type": "box", "half_extents": [0.3, 0.2, 0.15]}], "grasps": []},
+  "start": {"object": {"xyz": [0.5, 0, 1]}, "characters": {"m1": [0, 0, 0]}},
+  "goal": {"object": {"xyz": [3.5, 1, 1]}, "characters": {"m1": [3, 1, 0]}}
+})";
+
 int countDiffering(const QImage& image, const QColor& colour, int tolerance) {
   const QImage img = image.convertToFormat(QImage::Format_RGB32);
   int n = 0;
@@ -51,7 +61,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, std::function<std::unique_ptr<QObject>()>> suites = {
       {"OsgConvert", makeOsgConvertTests},   {"CharacterNode", makeCharacterNodeTests},
       {"SceneView", makeSceneViewTests},     {"MainWindow", makeMainWindowTests},
-      {"CommandLine", makeCommandLineTests}};
+      {"CommandLine", makeCommandLineTests}, {"SceneDrawing", makeSceneDrawingTests},
+      {"StandardView", makeStandardViewTests}};
   QStringList args = QApplication::arguments();
   std::string only;
   if (args.size() > 1 && !args[1].startsWith('-')) {

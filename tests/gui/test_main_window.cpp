@@ -24,17 +24,6 @@ bool same(const osg::Matrixd& a, const osg::Matrixd& b) {
   return true;
 }
 
-// A wall, a crate and one mannequin: the smallest scene that exercises every part of the drawing.
-const char* const kSmallScene = R"({
-  "name": "small",
-  "environment": [{"name": "wall", "xyz": [2.5, 0, 0],
-                   "shapes": [{"type": "box", "half_extents": [0.1, 1.5, 1], "xyz": [0, 0, 1]}]}],
-  "characters": [{"name": "m1", "type": "mannequin"}],
-  "object": {"name": "crate", "shapes": [{"type": "box", "half_extents": [0.3, 0.2, 0.15]}], "grasps": []},
-  "start": {"object": {"xyz": [0.5, 0, 1]}, "characters": {"m1": [0, 0, 0]}},
-  "goal": {"object": {"xyz": [3.5, 1, 1]}, "characters": {"m1": [3, 1, 0]}}
-})";
-
 QColor lastLineColour(const LogPanel* log) {
   const QTextBlock block = log->document()->lastBlock();
   return block.begin().fragment().charFormat().foreground().color();
