@@ -722,11 +722,37 @@ void floorAndCeiling(Builder& b, const std::string& name, const Vec2& lo, const 
   if (ceiling) b.add(name + "/ceiling", Pose::Identity(), {BLH(Vec3(lo.x(), lo.y(), h), Vec3(hi.x(), hi.y(), h + 0.1))});
 }
 
-/// Skirting boards around the inside of a rectangular room.
-Shapes skirting(const Vec2& lo, const Vec2& hi) {
+/// A doorway in a room's side for skirting(): side 0 south (y = lo), 1 north, 2 west (x = lo), 3 east; from and
+/// to along that side's axis.
+struct Gap {
+  int side;
+  double from, to;
+};
+
+/// Skirting boards around the inside of a rectangular room, interrupted at its doorways.
+Shapes skirting(const Vec2& lo, const Vec2& hi, const std::vector<Gap>& gaps = {}) {
   const double t = 0.015, h = 0.08;
-  return {BLH(Vec3(lo.x(), lo.y(), 0), Vec3(hi.x(), lo.y() + t, h)), BLH(Vec3(lo.x(), hi.y() - t, 0), Vec3(hi.x(), hi.y(), h)),
-          BLH(Vec3(lo.x(), lo.y(), 0), Vec3(lo.x() + t, hi.y(), h)), BLH(Vec3(hi.x() - t, lo.y(), 0), Vec3(hi.x(), hi.y(), h))};
+  Shapes out;
+  for (int side = 0; side < 4; ++side) {
+    const bool alongX = side < 2;
+    double a = alongX ? lo.x() : lo.y();
+    const double end = alongX ? hi.x() : hi.y();
+    std::vector<std::pair<double, double>> cuts;
+    for (const Gap& g : gaps)
+      if (g.side == side) cuts.emplace_back(g.from, g.to);
+    std::sort(cuts.begin(), cuts.end());
+    cuts.emplace_back(end, end);
+    for (const auto& [c0, c1] : cuts) {
+      if (c0 - a > 1e-6) {
+        if (side == 0) out.push_back(BLH(Vec3(a, lo.y(), 0), Vec3(c0, lo.y() + t, h)));
+        if (side == 1) out.push_back(BLH(Vec3(a, hi.y() - t, 0), Vec3(c0, hi.y(), h)));
+        if (side == 2) out.push_back(BLH(Vec3(lo.x(), a, 0), Vec3(lo.x() + t, c0, h)));
+        if (side == 3) out.push_back(BLH(Vec3(hi.x() - t, a, 0), Vec3(hi.x(), c0, h)));
+      }
+      a = c1;
+    }
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------- §6.1 office
@@ -758,9 +784,10 @@ Scene buildOffice() {
   b.add("office_b/door_frame", T(7.95 + kWall / 2, doorB, 0), doorFrame(1.0, kDoorHeight, kWall));
   b.add("office_a/door", TR(5.98, doorA + 0.52, 0, 0, 0, kPi), doorLeaf(0.92, 2.05));
   b.add("office_b/door", T(8.12, doorB - 0.47, 0), doorLeaf(0.92, 2.05));
-  b.add("office_a/skirting", Pose::Identity(), skirting(Vec2(0, 0), Vec2(6, 5)));
-  b.add("corridor/skirting", Pose::Identity(), skirting(Vec2(6.15, 0), Vec2(7.95, 5)));
-  b.add("office_b/skirting", Pose::Identity(), skirting(Vec2(8.1, 0), Vec2(eastX, 5)));
+  b.add("office_a/skirting", Pose::Identity(), skirting(Vec2(0, 0), Vec2(6, 5), {{3, doorA - 0.5, doorA + 0.5}}));
+  b.add("corridor/skirting", Pose::Identity(),
+        skirting(Vec2(6.15, 0), Vec2(7.95, 5), {{2, doorA - 0.5, doorA + 0.5}, {3, doorB - 0.5, doorB + 0.5}}));
+  b.add("office_b/skirting", Pose::Identity(), skirting(Vec2(8.1, 0), Vec2(eastX, 5), {{2, doorB - 0.5, doorB + 0.5}}));
 
   // Ceilings: T-bar grids and troffers.
   b.add("office_a/ceiling_grid", T(3, 2.5, 0), ceilingGrid(6, 5, H));
@@ -1255,6 +1282,19 @@ Scene buildFactory() {
   b.add("pipes/bridge", Pose::Identity(), pipeRun({Vec3(21.4, 1.6, 4.35), Vec3(21.4, 13.0, 4.35), Vec3(21.4, 13.0, 5.5)}, 0.06, 0.3, 24));
   b.add("pipes/hangers", Pose::Identity(), {P::cylinder(0.01, 1.4, T(21.2, 3.0, 5.1), 8).repeated(1, 5, 1, Vec3(0, 2.2, 0))});
 
+  // Overhead services: cable trays along the long walls at 3 m, sprinkler mains under the roof.
+  for (double y : {0.3, W - 0.3}) {
+    Shapes tray = {B(L / 2, -0.15, 3.0, L - 1.0, 0.02, 0.1), B(L / 2, 0.15, 3.0, L - 1.0, 0.02, 0.1)};
+    tray.push_back(P::box(Vec3(0.015, 0.15, 0.008), T(0.6, 0, 2.96)).repeated(static_cast<int>((L - 1.2) / 0.3), 1, 1, Vec3(0.3, 0, 0)));
+    for (int k = 0; k < 4; ++k) tray.push_back(cylX(L / 2, -0.1 + 0.065 * k, 2.985, 0.015 + 0.004 * k, L - 1.2, 16));
+    b.add("services/cable_tray", T(0, y + (y < W / 2 ? 0.5 : -0.5), 0), tray);
+  }
+  for (double y : {4.0, 12.0}) {
+    Shapes main = pipeRun({Vec3(1.0, y, 6.3), Vec3(L - 1.0, y, 6.3)}, 0.04, 0.2, 16, false);
+    for (double x = 2.5; x < L - 1; x += 3.5) put(main, sprinkler(6.26), T(x, y, 0));
+    b.add("services/sprinkler_main", Pose::Identity(), main);
+  }
+
   // Ventilation: two air handlers against the north wall and a duct under the roof.
   for (double x : {21.5, 25.5}) b.place("ventilation/air_handler", x, W - 1.0, -90, airHandler(5.0));
   b.add("ventilation/duct", T(10.0, 13.5, 5.2), duct(17.0, 0.8, 0.5, 1.5));
@@ -1263,7 +1303,7 @@ Scene buildFactory() {
 
   // Storage: drums on pallets and loose, gas bottles in a cage, a pallet rack, a conveyor, a tank,
   // workbenches and control cabinets.
-  for (const auto& [x, y] : {std::pair{3.0, 3.6}, {4.4, 3.6}, {3.0, 5.0}, {6.6, 6.8}, {23.3, 3.4}, {23.3, 4.8}})
+  for (const auto& [x, y] : {std::pair{3.0, 3.6}, {4.4, 3.6}, {3.0, 5.0}, {23.3, 3.4}, {23.3, 4.8}})
     b.place("storage/drums", x, y, rng.uniform(-4, 4), palletOfDrums());
   for (const auto& [x, y] : {std::pair{7.8, 4.0}, {8.45, 3.9}, {8.1, 4.55}, {5.9, 4.2}})
     b.place("storage/drum", x, y, rng.uniform(0, 360), drum());
@@ -1564,7 +1604,7 @@ Scene buildLivingRoom() {
   roomWall(b, "west", Vec2(-kWall / 2, -0.15), Vec2(-kWall / 2, Y + 0.15), H, -1, {});
   roomWall(b, "east", Vec2(X + kWall / 2, -0.15), Vec2(X + kWall / 2, Y + 0.15), H, 1, {{5.45, 1.2}}, {}, false);
   b.add("north/door_frame", TR(6.45, Y + kWall / 2, 0, 0, 0, kPi / 2), doorFrame(0.9, kDoorHeight, kWall));
-  b.add("room/skirting", Pose::Identity(), skirting(Vec2(0, 0), Vec2(X, Y)));
+  b.add("room/skirting", Pose::Identity(), skirting(Vec2(0, 0), Vec2(X, Y), {{1, 6.0, 6.9}}));
   b.add("room/rug", Pose::Identity(), {BLH(Vec3(2.7, 2.0, kFloorTop), Vec3(5.7, 4.5, kFloorTop + 0.006))});
   b.add("room/chandelier", T(4.2, 3.25, 0), chandelier(H));
 
