@@ -453,6 +453,8 @@ void loadSceneAssets(Scene& s) {
       return fn();
     } catch (const Error& e) {
       throw Error(f, path, e.file().empty() ? e.detail() : e.what());
+    } catch (const std::exception& e) {
+      throw Error(f, path, e.what());
     }
   };
   for (std::size_t i = 0; i < s.environment.size(); ++i) {
@@ -504,6 +506,8 @@ void loadSceneAssets(Scene& s) {
       } catch (const Error& e) {
         if (e.file() == file && e.where() == "/height") throw Error(f, at + "/height", e.detail());
         throw Error(f, at + "/type", e.what());
+      } catch (const std::exception& e) {  // e.g. a JSON number overflow the character reader lets through
+        throw Error(f, at + "/type", file + ": " + e.what());
       }
     }
     ci.character = c;
