@@ -1387,12 +1387,13 @@ Shapes bench(double w) {
   return s;
 }
 
-/// Floor grate over a lit channel, along local X: frame and bars every 5 cm.
+/// Floor grate over a lit channel, along local X: frame and bars every 5 cm, 5 mm proud of the paving.
 Shapes grate(double length, double width) {
-  Shapes s = {B(length / 2, -width / 2, -0.02, length, 0.04, 0.02), B(length / 2, width / 2, -0.02, length, 0.04, 0.02),
-              B(0, 0, -0.02, 0.04, width, 0.02), B(length, 0, -0.02, 0.04, width, 0.02)};
+  const double z = kFloorTop - 0.005;
+  Shapes s = {B(length / 2, -width / 2, z, length, 0.04, 0.02), B(length / 2, width / 2, z, length, 0.04, 0.02),
+              B(0, 0, z, 0.04, width, 0.02), B(length, 0, z, 0.04, width, 0.02)};
   const int n = static_cast<int>(length / 0.05);
-  s.push_back(P::box(Vec3(0.006, width / 2 - 0.02, 0.009), T(0.05, 0, -0.021)).repeated(n - 1, 1, 1, Vec3(0.05, 0, 0)));
+  s.push_back(P::box(Vec3(0.006, width / 2 - 0.02, 0.009), T(0.05, 0, z - 0.001)).repeated(n - 1, 1, 1, Vec3(0.05, 0, 0)));
   return s;
 }
 
@@ -1783,7 +1784,7 @@ Scene buildWorkout() {
   b.place("gym/treadmill", 2.5, -Y + 0.6, 0, treadmill());
   b.place("gym/bench", 6.0, -Y + 0.9, 0, flatBench());
   b.place("gym/bench", 8.0, -Y + 0.9, 0, flatBench());
-  b.add("gym/punching_bag", T(X1, -3.2, 0), punchingBag(2.3));
+  b.add("gym/punching_bag", TR(X1, -3.2, 0, 0, 0, kPi), punchingBag(2.3));
   for (const auto& [x, y, r] : {std::tuple{11.6, 3.8, 0.33}, {11.0, 3.9, 0.3}, {11.8, 3.1, 0.28}})
     b.add("gym/exercise_ball", T(x, y, r), {P::sphere(r, Pose::Identity(), 32, 16)});
   {
