@@ -71,8 +71,11 @@ void MainWindow::createMenus() {
   file->setObjectName("menuFile");
   file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newScene);
   file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openWithDialog)->setObjectName("actionOpen");
-  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { notAvailable(tr("Save")); });
-  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { notAvailable(tr("Save As")); });
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
+    if (scene_) saveScene(currentFile_);
+    else statusBar()->showMessage(tr("Nothing to save: no scene is open"), kStatusMs);
+  });
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveWithDialog);
   recentMenu_ = file->addMenu(tr("&Recent files"));
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
   rebuildRecentMenu();  // so the menu is enabled or not from the start
@@ -198,6 +201,38 @@ bool MainWindow::openScene(const QString& path) {
   log_->info(tr("View > Cut away hides the environment above %1 m.").arg(drawing_->cutHeight(), 0, 'f', 2));
   statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(absolute).fileName()), kStatusMs);
   return true;
+}
+
+bool MainWindow::saveScene(const QString& path) {
+  if (!scene_) {
+    log_->error(tr("Cannot save: no scene is open"));
+    return false;
+  }
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  try {
+    porter::saveScene(*scene_, absolute.toStdString());
+  } catch (const std::exception& e) {
+    log_->error(tr("Cannot save scene: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  // Relative mesh and character paths now resolve against the new file.
+  scene_->sourceFile = absolute.toStdString();
+  currentFile_ = absolute;
+  recent_.add(absolute);
+  updateTitle();
+  log_->info(tr("Saved %1").arg(absolute));
+  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(absolute).fileName()), kStatusMs);
+  return true;
+}
+
+void MainWindow::saveWithDialog() {
+  if (!scene_) {
+    statusBar()->showMessage(tr("Nothing to save: no scene is open"), kStatusMs);
+    return;
+  }
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save scene as"), currentFile_, tr("Porter scenes (*.json)"));
+  if (!path.isEmpty()) saveScene(path);
 }
 
 void MainWindow::showStandardView(StandardView v) {

@@ -40,8 +40,12 @@ public slots:
   /// Loads the scene file at `path` (porter::loadScene) and shows it. On failure the reason goes to the log
   /// in red, the current scene stays and false is returned.
   bool openScene(const QString& path);
+  /// Writes the open scene to `path` (porter::saveScene), which becomes the current file. Errors go to the
+  /// log in red and return false.
+  bool saveScene(const QString& path);
   void newScene();
   void openWithDialog();
+  void saveWithDialog();
   void showStandardView(porter::gui::StandardView view);
 
 private:

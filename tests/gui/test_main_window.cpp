@@ -1,4 +1,5 @@
 // MainWindow: docks and menus exist, View menu clicks move the camera, bad files are reported in red.
+#include <QDir>
 #include <QDockWidget>
 #include <QMenu>
 #include <QMenuBar>
@@ -8,6 +9,7 @@
 
 #include <memory>
 
+#include "core/scene.hpp"
 #include "gui/log_panel.hpp"
 #include "gui/main_window.hpp"
 #include "gui/scene_tree.hpp"
@@ -113,6 +115,20 @@ private slots:
     QVERIFY2(covered > 0.05, qPrintable(QString("scene covers %1").arg(covered)));
     window_->sceneView()->setDecorationsVisible(true);
     saveForInspection(window_->grab().toImage(), "studio_scene_window.png");
+
+    // Saved under another name, it reads back as the same scene.
+    const QString copy = dir.filePath("copy.json");
+    QVERIFY(window_->saveScene(copy));
+    QCOMPARE(window_->currentFile(), QFileInfo(copy).absoluteFilePath());
+    const porter::Scene saved = *window_->scene();
+    QVERIFY(window_->openScene(copy));
+    QCOMPARE(QString::fromStdString(porter::compareScenes(saved, *window_->scene())), QString());
+    QCOMPARE(window_->logPanel()->errorCount(), 0);
+  }
+
+  void saveWithoutSceneIsAnError() {
+    QVERIFY(!window_->saveScene(QDir::temp().filePath("porter_never_written.json")));
+    QCOMPARE(window_->logPanel()->errorCount(), 1);
   }
 };
 
