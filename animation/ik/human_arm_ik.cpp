@@ -1,0 +1,467 @@
+#include "animation/ik/human_arm_ik.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "animation/ik/ik_math.hpp"
+#include "core/error.hpp"
+#include "core/kinematics.hpp"
+
+namespace porter::animation {
+
+namespace {
+
+// Tuning constants, in one place.
+constexpr double kLimitTol = 1e-10;      // rad: slack on a limit when reading angles at a chosen swivel
+constexpr double kBoundaryInset = 1e-9;  // rad: a swivel on an interval's end is moved this far inside
+constexpr double kVerifyTol = 1e-7;      // m and rad: the closing FK check that guards "never a wrong pose"
+constexpr double kRootMerge = 1e-13;     // rad: limit roots closer than this are one
+
+using ikmath::angleWithin;
+using ikmath::eulerZyx;
+using ikmath::solveTrig;
+
+Mat3 rotAbout(const Vec3& axis, double a) { return Eigen::AngleAxisd(a, axis).toRotationMatrix(); }
+
+double trace(const Mat3& a, const Mat3& b) { return a.cwiseProduct(b).sum(); }  // tr(a^T b)
+
+// Euler triple `a` within the limits (per angle, the representative nearest `near`); false if outside.
+bool fitLimits(const Vec3& a, const double* lo, const double* hi, const Vec3& near, double tol, Vec3& out) {
+  for (int i = 0; i < 3; ++i)
+    if (!angleWithin(a[i], lo[i], hi[i], near[i], tol, out[i])) return false;
+  return true;
+}
+
+// One of the two Euler triples of R within limits, the one nearest `near`; false when neither fits.
+bool eulerWithin(const Mat3& R, const double* lo, const double* hi, const Vec3& near, double tol, Vec3& out) {
+  bool found = false;
+  for (const Vec3& a : eulerZyx(R)) {
+    Vec3 c;
+    if (!fitLimits(a, lo, hi, near, tol, c)) continue;
+    if (!found || (c - near).cwiseAbs().sum() < (out - near).cwiseAbs().sum()) out = c;
+    found = true;
+  }
+  return found;
+}
+
+// Roots in phi of "an Euler angle of M0 + cos(phi) Mc + sin(phi) Ms equals one of its limits". With
+// R = Rz(a2) Ry(a1) Rx(a0): sin a1 = -R20, tan a0 = R21 / R22, tan a2 = R10 / R00, so each limit b is one
+// linear equation in (cos phi, sin phi). The tangent forms also catch a = b + pi (the other Euler branch);
+// a spurious root only splits an arc in two, never hides a boundary.
+void limitRoots(const Mat3& M0, const Mat3& Mc, const Mat3& Ms, const double* lo, const double* hi,
+                std::vector<double>& roots) {
+  std::array<double, 2> x;
+  auto add = [&](double a, double b, double c) {
+    const int k = solveTrig(a, b, c, x, 0);
+    for (int i = 0; i < k; ++i) roots.push_back(x[i]);
+  };
+  for (double b : {lo[1], hi[1]})
+    if (std::isfinite(b)) add(-Mc(2, 0), -Ms(2, 0), std::sin(b) + M0(2, 0));
+  for (double b : {lo[0], hi[0]}) {
+    if (!std::isfinite(b)) continue;
+    const double cb = std::cos(b), sb = std::sin(b);
+    add(Mc(2, 1) * cb - Mc(2, 2) * sb, Ms(2, 1) * cb - Ms(2, 2) * sb, -(M0(2, 1) * cb - M0(2, 2) * sb));
+  }
+  for (double b : {lo[2], hi[2]}) {
+    if (!std::isfinite(b)) continue;
+    const double cb = std::cos(b), sb = std::sin(b);
+    add(Mc(1, 0) * cb - Mc(0, 0) * sb, Ms(1, 0) * cb - Ms(0, 0) * sb, -(M0(1, 0) * cb - M0(0, 0) * sb));
+  }
+}
+
+// The point of [lo, hi] nearest (on the circle) to phi; `dist` receives the circular distance.
+double nearestIn(const Vec2& iv, double phi, double& dist) {
+  const double lo = iv[0], hi = iv[1];
+  const double t = lo + std::fmod(std::fmod(phi - lo, 2 * kPi) + 2 * kPi, 2 * kPi);  // in [lo, lo + 2 pi)
+  if (t <= hi) {
+    dist = 0;
+    return t;
+  }
+  const double inset = std::min(kBoundaryInset, (hi - lo) / 2);
+  const double dHi = t - hi, dLo = lo + 2 * kPi - t;
+  dist = std::min(dHi, dLo);
+  return dHi <= dLo ? hi - inset : lo + inset;
+}
+
+}  // namespace
+
+struct HumanArmIK::Branch {
+  double elbow = 0;
+  Mat3 S0, Sc, Ss;  // shoulder rotation Rs(phi) = S0 + cos(phi) Sc + sin(phi) Ss
+  Mat3 W0, Wc, Ws;  // wrist rotation, same form
+  std::vector<Vec2> intervals;
+};
+
+struct HumanArmIK::Target {
+  Pose shoulderFrame, target;
+  Vec3 n, u, v;  // shoulder->wrist direction and the swivel basis, shoulder frame
+  Mat3 hand;     // hand orientation in the shoulder frame
+  VecX previous;
+  std::array<Branch, 2> branches;
+  int numBranches = 0;
+};
+
+HumanArmIK::HumanArmIK(const Model& model, const Arm& arm, HumanArmComfort comfort) {
+  if (arm.joints.size() != 3)
+    throw Error("HumanArmIK: arm '" + arm.name + "' needs 3 joints (shoulder, elbow, wrist), has " +
+                std::to_string(arm.joints.size()));
+  joints_ = arm.joints;
+  shoulder_ = model.joint(joints_[0]);
+  elbow_ = model.joint(joints_[1]);
+  wrist_ = model.joint(joints_[2]);
+  if (shoulder_.type != JointType::Spherical || elbow_.type != JointType::Revolute ||
+      wrist_.type != JointType::Spherical)
+    throw Error("HumanArmIK: arm '" + arm.name + "' must be spherical, revolute, spherical");
+  // Joint k moves body k: the chain must be shoulder -> elbow -> wrist -> effector.
+  if (elbow_.parent != joints_[0] || wrist_.parent != joints_[1])
+    throw Error("HumanArmIK: arm '" + arm.name + "' joints are not a chain");
+  if (arm.effector < 0 || arm.effector >= static_cast<int>(model.frames().size()) ||
+      model.frames()[arm.effector].body != joints_[2])
+    throw Error("HumanArmIK: arm '" + arm.name + "' effector frame is not on the wrist's body");
+  above_ = model.chainTo(joints_[0]);
+  above_.pop_back();
+  grip_ = model.frames()[arm.effector].placement;
+  gripInv_ = grip_.inverse();
+
+  for (int i = 0; i < 3; ++i) {
+    lower_[i] = shoulder_.lower[i], upper_[i] = shoulder_.upper[i];
+    lower_[4 + i] = wrist_.lower[i], upper_[4 + i] = wrist_.upper[i];
+  }
+  lower_[3] = elbow_.lower[0], upper_[3] = elbow_.upper[0];
+
+  // |p(theta)|^2 for the wrist centre p(theta) = e + Re Rot(w, theta) f in the upper-arm frame.
+  const Vec3 e = elbow_.placement.translation(), f = wrist_.placement.translation();
+  const Vec3 w = elbow_.axis.normalized();
+  elbow_.axis = w;
+  const Vec3 el = elbow_.placement.linear().transpose() * e;
+  trigA_ = w.dot(f) * w.dot(el);
+  trigB_ = el.dot(f) - trigA_;
+  trigC_ = el.dot(w.cross(f));
+  lenSq_ = e.squaredNorm() + f.squaredNorm();
+  axisInUpper_ = elbow_.placement.linear() * w;
+  if (axisInUpper_.cross(e).norm() < 0.1 * e.norm() || w.cross(f).norm() < 0.1 * f.norm())
+    throw Error("HumanArmIK: arm '" + arm.name + "' elbow axis runs along a segment");
+
+  // Wrist-distance range over the elbow's limits: ends of the range and the stationary angles.
+  const double lo = std::isfinite(lower_[3]) ? lower_[3] : -kPi, hi = std::isfinite(upper_[3]) ? upper_[3] : kPi;
+  minDist_ = 1e300, maxDist_ = 0;
+  const double d0 = std::atan2(trigC_, trigB_);
+  for (double t : {lo, hi, d0, d0 + kPi, d0 - kPi, d0 + 2 * kPi, d0 - 2 * kPi}) {
+    if (t < lo || t > hi) continue;
+    const double d = std::sqrt(std::max(0.0, lenSq_ + 2 * (trigA_ + trigB_ * std::cos(t) + trigC_ * std::sin(t))));
+    minDist_ = std::min(minDist_, d);
+    maxDist_ = std::max(maxDist_, d);
+  }
+  const double mid = (lo + hi) / 2;
+  bendSign_ = e.dot(localFrame(mid).col(2)) < 0 ? -1 : 1;
+
+  // Swivel reference from the model at its neutral configuration, in the shoulder joint frame: forward (+X of
+  // the character), "down" normal to it, and which side is out (the shoulder's side of the root).
+  Data data(model);
+  forwardKinematics(model, data, model.neutral());
+  const Pose& sf = data.jointFrames[joints_[0]];
+  const Mat3 toShoulder = sf.linear().transpose();
+  const double side = (data.bodyPoses[0].inverse() * sf.translation()).y();
+  refAxis_ = (toShoulder * Vec3::UnitX()).normalized();
+  const Vec3 down = toShoulder * -Vec3::UnitZ();
+  refZero_ = (down - down.dot(refAxis_) * refAxis_).normalized();
+  const Vec3 out = toShoulder * Vec3(0, side < 0 ? -1 : 1, 0);
+  outSign_ = out.dot(refAxis_.cross(refZero_)) < 0 ? -1 : 1;
+
+  // Comfort rotations.
+  VecX p = comfort.posture;
+  if (p.size() == 0) {
+    p.resize(7);
+    p << shoulder_.neutral(), elbow_.neutral(), wrist_.neutral();
+  }
+  if (p.size() != 7) throw Error("HumanArmIK: comfort posture needs 7 angles");
+  comfortShoulder_ = shoulder_.motion(p.segment(0, 3)).linear();
+  comfortWrist_ = wrist_.motion(p.segment(4, 3)).linear();
+  shoulderWeight_ = comfort.shoulderWeight;
+  wristWeight_ = comfort.wristWeight;
+}
+
+Mat3 HumanArmIK::localFrame(double elbow) const {
+  // Upper-arm frame basis: x to the wrist centre, y the elbow axis (normal part), z = x × y in the arm plane.
+  const Vec3 p = elbow_.placement.translation() +
+                 elbow_.placement.linear() * (rotAbout(elbow_.axis, elbow) * wrist_.placement.translation());
+  Mat3 L;
+  L.col(0) = p.normalized();
+  L.col(1) = (axisInUpper_ - axisInUpper_.dot(L.col(0)) * L.col(0)).normalized();
+  L.col(2) = L.col(0).cross(L.col(1));
+  return L;
+}
+
+Vec3 HumanArmIK::swivelZero(const Vec3& n) const {
+  // The reference "down" carried from the forward axis to n by the shortest rotation (Rodrigues with
+  // k = a × n, |k| = sin): continuous in n except at n = -forward, where refZero is already normal to n.
+  const double c = refAxis_.dot(n);
+  Vec3 u = refZero_;
+  if (c > -1 + 1e-12) {
+    const Vec3 k = refAxis_.cross(n);
+    u = refZero_ * c + k.cross(refZero_) + k * (k.dot(refZero_) / (1 + c));
+  }
+  return (u - u.dot(n) * n).normalized();
+}
+
+Pose HumanArmIK::shoulderFrame(const Model& model, const VecX& q, const Pose& baseForFK) const {
+  if (q.size() != model.nq()) throw Error("HumanArmIK: configuration size " + std::to_string(q.size()) +
+                                          ", model nq " + std::to_string(model.nq()));
+  // Same products, in the same order, as forwardKinematics, so the solution closes with core's FK.
+  Pose pose = baseForFK;
+  for (int k : above_) {
+    const Joint& j = model.joint(k);
+    pose = pose * j.placement * j.motion(q.segment(j.idxQ, j.nq));
+  }
+  return pose * shoulder_.placement;
+}
+
+bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const VecX& arm, Target& t) const {
+  t.shoulderFrame = shoulderFrame;
+  t.target = target;
+  t.previous = arm;
+  const Pose toShoulder = shoulderFrame.inverse();
+  const Vec3 c = toShoulder * (target * gripInv_).translation();  // the wrist centre
+  t.hand = toShoulder.linear() * target.linear() * gripInv_.linear();
+  const double d = c.norm();
+  t.numBranches = 0;
+  if (d < 1e-9) return false;
+  t.n = c / d;
+  t.u = swivelZero(t.n);
+  t.v = outSign_ * t.n.cross(t.u);
+
+  // Elbow angle from the shoulder–wrist distance alone (Tolani et al. 2000): B cos + C sin = (d^2 - lenSq) / 2 - A.
+  std::array<double, 2> roots;
+  const int k = solveTrig(trigB_, trigC_, (d * d - lenSq_) / 2 - trigA_, roots);
+  for (int i = 0; i < k; ++i) {
+    Branch& b = t.branches[t.numBranches];
+    if (!angleWithin(roots[i], lower_[3], upper_[3], arm[3], kLimitTol, b.elbow)) continue;
+    // Rs maps the local basis L onto (n, Y, Z), Z = bendSign (cos u + sin v) the bend direction, Y = Z × n.
+    const Mat3 L = localFrame(b.elbow);
+    const Vec3 zc = bendSign_ * t.u, zs = bendSign_ * t.v;
+    b.S0 = t.n * L.col(0).transpose();
+    b.Sc = zc.cross(t.n) * L.col(1).transpose() + zc * L.col(2).transpose();
+    b.Ss = zs.cross(t.n) * L.col(1).transpose() + zs * L.col(2).transpose();
+    // Rw = (Rs K)^T H with K the fixed elbow-to-wrist rotation, so it has the same form.
+    const Mat3 K = elbow_.placement.linear() * rotAbout(elbow_.axis, b.elbow) * wrist_.placement.linear();
+    b.W0 = K.transpose() * b.S0.transpose() * t.hand;
+    b.Wc = K.transpose() * b.Sc.transpose() * t.hand;
+    b.Ws = K.transpose() * b.Ss.transpose() * t.hand;
+    ++t.numBranches;
+  }
+  return t.numBranches > 0;
+}
+
+bool HumanArmIK::feasible(const Branch& b, double phi) const {
+  const double c = std::cos(phi), s = std::sin(phi);
+  Vec3 out;
+  return eulerWithin(b.S0 + c * b.Sc + s * b.Ss, lower_, upper_, Vec3::Zero(), 0, out) &&
+         eulerWithin(b.W0 + c * b.Wc + s * b.Ws, lower_ + 4, upper_ + 4, Vec3::Zero(), 0, out);
+}
+
+void HumanArmIK::intervals(Branch& b) const {
+  // Feasible swivel set: the limit roots cut the circle into arcs, on each of which every angle stays on one
+  // side of each of its limits, so one test at the arc's midpoint classifies the whole arc.
+  std::vector<double> r;
+  r.reserve(24);
+  limitRoots(b.S0, b.Sc, b.Ss, lower_, upper_, r);
+  limitRoots(b.W0, b.Wc, b.Ws, lower_ + 4, upper_ + 4, r);
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end(), [](double x, double y) { return y - x < kRootMerge; }), r.end());
+  b.intervals.clear();
+  const int n = static_cast<int>(r.size());
+  if (n == 0) {
+    if (feasible(b, 0)) b.intervals.push_back(Vec2(-kPi, kPi));
+    return;
+  }
+  if (n == 1) {
+    if (feasible(b, r[0] + kPi)) b.intervals.push_back(Vec2(r[0], r[0] + 2 * kPi));
+    return;
+  }
+  std::vector<char> ok(n);
+  for (int i = 0; i < n; ++i) {
+    const double a = r[i], z = i + 1 < n ? r[i + 1] : r[0] + 2 * kPi;
+    ok[i] = feasible(b, (a + z) / 2);
+  }
+  // Start after an infeasible arc so that runs of feasible arcs (split by spurious roots) merge, wrap included.
+  int start = -1;
+  for (int i = 0; i < n; ++i)
+    if (!ok[(i + n - 1) % n]) {
+      start = i;
+      break;
+    }
+  if (start < 0) {
+    b.intervals.push_back(Vec2(-kPi, kPi));
+    return;
+  }
+  for (int m = 0; m < n;) {
+    const int i = (start + m) % n;
+    if (!ok[i]) {
+      ++m;
+      continue;
+    }
+    const double lo = r[i];
+    double hi = lo;
+    while (m < n && ok[(start + m) % n]) {
+      const int j = (start + m) % n;
+      hi += j + 1 < n ? r[j + 1] - r[j] : r[0] + 2 * kPi - r[j];
+      ++m;
+    }
+    b.intervals.push_back(Vec2(lo, hi));
+  }
+}
+
+bool HumanArmIK::anglesAt(const Branch& b, double phi, const VecX& previous, VecX& arm) const {
+  const double c = std::cos(phi), s = std::sin(phi);
+  Vec3 as, aw;
+  if (!eulerWithin(b.S0 + c * b.Sc + s * b.Ss, lower_, upper_, previous.segment<3>(0), kLimitTol, as)) return false;
+  if (!eulerWithin(b.W0 + c * b.Wc + s * b.Ws, lower_ + 4, upper_ + 4, previous.segment<3>(4), kLimitTol, aw))
+    return false;
+  arm.resize(7);
+  arm << as, b.elbow, aw;
+  return true;
+}
+
+IkResult HumanArmIK::finish(const Target& t, const Branch& b, double phi, VecX& arm) const {
+  IkResult res;
+  VecX sol;
+  if (!anglesAt(b, phi, t.previous, sol)) {
+    res.status = IkResult::JointLimits;
+    return res;
+  }
+  // Closing check with the joints' own motions: a degenerate input must fail, not return a wrong pose.
+  const Pose hand = t.shoulderFrame * shoulder_.motion(sol.segment(0, 3)) * elbow_.placement *
+                    elbow_.motion(sol.segment(3, 1)) * wrist_.placement * wrist_.motion(sol.segment(4, 3)) * grip_;
+  const double ep = (hand.translation() - t.target.translation()).norm();
+  const double er = logSO3(hand.linear().transpose() * t.target.linear()).norm();
+  if (!(ep < kVerifyTol && er < kVerifyTol)) {
+    res.status = IkResult::OutOfReach;
+    return res;
+  }
+  arm = sol;
+  res.status = IkResult::Ok;
+  res.swivel = wrapAngle(phi);
+  return res;
+}
+
+VecX HumanArmIK::previousAngles(const VecX& arm, const IkOptions& opt) const {
+  if (opt.previous.size() != 0 && opt.previous.size() != 7)
+    throw Error("HumanArmIK: IkOptions::previous has " + std::to_string(opt.previous.size()) + " angles, expected 7");
+  if (opt.previous.size() == 7) return opt.previous;
+  if (arm.size() == 7) return arm;
+  VecX p(7);
+  p << shoulder_.neutral(), elbow_.neutral(), wrist_.neutral();
+  return p;
+}
+
+IkResult HumanArmIK::solveArm(const Pose& shoulderFrame, const Pose& target, VecX& arm, const IkOptions& opt) const {
+  const VecX previous = previousAngles(arm, opt);
+  Target t;
+  IkResult res;
+  if (!prepare(shoulderFrame, target, previous, t)) return res;  // OutOfReach
+
+  int best = -1;
+  double bestPhi = 0, bestValue = -1e300;
+  int solutions = 0;
+  for (int i = 0; i < t.numBranches; ++i) {
+    Branch& b = t.branches[i];
+    intervals(b);
+    if (b.intervals.empty()) continue;
+    ++solutions;
+    // Objective a cos(phi) + b sin(phi): comfort traces plus the pull towards the previous swivel.
+    double a = shoulderWeight_ * trace(comfortShoulder_, b.Sc) + wristWeight_ * trace(comfortWrist_, b.Wc);
+    double s = shoulderWeight_ * trace(comfortShoulder_, b.Ss) + wristWeight_ * trace(comfortWrist_, b.Ws);
+    std::vector<Vec2> candidates = b.intervals;
+    if (opt.previousSwivel) {
+      const double p = *opt.previousSwivel;
+      a += opt.continuityWeight * std::cos(p);
+      s += opt.continuityWeight * std::sin(p);
+      // Stay on the interval holding (or nearest to) the previous swivel: no jump across an infeasible gap.
+      double bestD = 1e300;
+      for (const Vec2& iv : b.intervals) {
+        double dist;
+        nearestIn(iv, p, dist);
+        if (dist < bestD) bestD = dist, candidates = {iv};
+      }
+    }
+    // The objective is rho cos(phi - phi*): its maximum on a set is the point nearest phi*.
+    const double target = std::atan2(s, a);
+    double phi = 0, bestD = 1e300;
+    for (const Vec2& iv : candidates) {
+      double dist;
+      const double x = nearestIn(iv, target, dist);
+      if (dist < bestD) bestD = dist, phi = x;
+    }
+    const double value = a * std::cos(phi) + s * std::sin(phi) + opt.continuityWeight * std::cos(b.elbow - previous[3]);
+    if (value > bestValue) bestValue = value, bestPhi = phi, best = i;
+  }
+  if (best < 0) {
+    res.status = IkResult::JointLimits;
+    return res;
+  }
+  res = finish(t, t.branches[best], bestPhi, arm);
+  res.solutions = solutions;
+  return res;
+}
+
+IkResult HumanArmIK::solveWithSwivel(const Pose& shoulderFrame, const Pose& target, double phi, VecX& arm,
+                                     const IkOptions& opt) const {
+  const VecX previous = previousAngles(arm, opt);
+  Target t;
+  IkResult res;
+  if (!prepare(shoulderFrame, target, previous, t)) return res;
+  int best = -1;
+  for (int i = 0; i < t.numBranches; ++i) {
+    VecX sol;
+    if (!anglesAt(t.branches[i], phi, previous, sol)) continue;
+    if (best < 0 || std::abs(t.branches[i].elbow - previous[3]) < std::abs(t.branches[best].elbow - previous[3]))
+      best = i;
+  }
+  if (best < 0) {
+    res.status = IkResult::JointLimits;
+    return res;
+  }
+  res = finish(t, t.branches[best], phi, arm);
+  res.solutions = 1;
+  return res;
+}
+
+std::vector<SwivelInterval> HumanArmIK::swivelIntervals(const Pose& shoulderFrame, const Pose& target) const {
+  Target t;
+  std::vector<SwivelInterval> out;
+  if (!prepare(shoulderFrame, target, previousAngles(VecX(), IkOptions()), t)) return out;
+  for (int i = 0; i < t.numBranches; ++i) {
+    Branch& b = t.branches[i];
+    intervals(b);
+    for (const Vec2& iv : b.intervals) out.push_back(SwivelInterval{iv[0], iv[1], b.elbow});
+  }
+  return out;
+}
+
+double HumanArmIK::swivelOf(const VecX& arm) const {
+  const Mat3 Rs = shoulder_.motion(arm.segment(0, 3)).linear();
+  const Mat3 L = localFrame(arm[3]);
+  const Vec3 n = Rs * L.col(0), bend = bendSign_ * (Rs * L.col(2));
+  const Vec3 u = swivelZero(n), v = outSign_ * n.cross(u);
+  return std::atan2(bend.dot(v), bend.dot(u));
+}
+
+IkResult HumanArmIK::solve(const Model& model, VecX& q, const Pose& baseForFK, const Pose& target,
+                           const IkOptions& opt) const {
+  const Pose sf = shoulderFrame(model, q, baseForFK);
+  const Joint& js = model.joint(joints_[0]);
+  const Joint& je = model.joint(joints_[1]);
+  const Joint& jw = model.joint(joints_[2]);
+  VecX arm(7);
+  arm << q.segment(js.idxQ, 3), q.segment(je.idxQ, 1), q.segment(jw.idxQ, 3);
+  const IkResult r = solveArm(sf, target, arm, opt);
+  if (r.ok()) {
+    q.segment(js.idxQ, 3) = arm.segment(0, 3);
+    q[je.idxQ] = arm[3];
+    q.segment(jw.idxQ, 3) = arm.segment(4, 3);
+  }
+  return r;
+}
+
+}  // namespace porter::animation
