@@ -17,6 +17,7 @@ void usage(std::ostream& out) {
          "  info SCENE [--json]     polygons, reduced DOFs and characters of a scene\n"
          "  plan SCENE [options]    plan the scene: --stage plan, --seed N, --planner NAME, --roadmap FILE,\n"
          "                          --out DIR, --fps F; writes DIR/report.json and DIR/path.json\n"
+         "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --json FILE\n"
          "  version                 print the version\n"
          "  help                    this text\n";
 }
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "info") return porter::cli::runInfo(args);
     if (cmd == "plan") return porter::cli::runPlan(args);
+    if (cmd == "bench") return porter::cli::runBench(args);
     std::cerr << "porter: unknown command '" << cmd << "'\n\n";
     usage(std::cerr);
     return 2;

@@ -55,9 +55,11 @@ int runPlan(const std::vector<std::string>& args) {
   report["fps"] = ok ? plan.trajectory().fps : (fps > 0 ? fps : scene.parameters.fps);
   report["duration_s"] = ok ? plan.trajectory().duration : 0.0;
   report["collision_checks"] = plan.collisionChecks();
-  report["roadmap"] = {{"nodes", rm.count(planner::NodeKind::Guard) + rm.count(planner::NodeKind::Connector)},
+  report["roadmap"] = {{"nodes", rm.count(planner::NodeKind::Guard) + rm.count(planner::NodeKind::Connector) +
+                                    rm.count(planner::NodeKind::Guide)},
                        {"guards", rm.count(planner::NodeKind::Guard)},
                        {"connectors", rm.count(planner::NodeKind::Connector)},
+                       {"guide_nodes", rm.count(planner::NodeKind::Guide)},
                        {"edges", rm.numEdges()},
                        {"loaded", plan.roadmapLoaded()}};
   report["stages"] = {{"learn", {{"seconds", plan.times().learn}}},

@@ -25,6 +25,8 @@ json JsonNode::parseText(const std::string& text, const std::string& file) {
     std::string what = e.what();
     const auto p = what.find("syntax error");
     throw Error(file, "line " + std::to_string(line), "invalid JSON: " + (p == std::string::npos ? what : what.substr(p)));
+  } catch (const json::exception& e) {  // e.g. a number out of range (1e999)
+    throw Error(file, "", std::string("invalid JSON: ") + e.what());
   }
 }
 

@@ -1647,8 +1647,10 @@ Scene buildLivingRoom() {
   o.name = "grand_piano";
   o.shapes = grandPiano();
   const std::vector<Carrier> team = {{"mover", "mannequin", 1.75, Vec3(-1.27, 0, 0)},
-                                     {"robot_bass", "mobile_manipulator", 0, Vec3(0.1, 1.14, -kPi / 2)},
-                                     {"robot_treble", "mobile_manipulator", 0, Vec3(-0.5, -1.14, kPi / 2)}};
+                                     // The robots face the way they drive (differential drive can't crab) and
+                                     // reach sideways to the case.
+                                     {"robot_bass", "mobile_manipulator", 0, Vec3(-0.02, 1.14, 0)},
+                                     {"robot_treble", "mobile_manipulator", 0, Vec3(-0.62, -1.14, 0)}};
   addCarriers(s, team);
   o.grasps.push_back(handUnder("mover", "left", Vec3(-0.85, 0.25, -0.15), 0));
   o.grasps.push_back(handUnder("mover", "right", Vec3(-0.85, -0.25, -0.15), 0));

@@ -12,7 +12,7 @@ public:
 
   bool step() override {
     ++stats_.iterations;
-    if (roadmap_.numNodes() >= options_.maxNodes) return false;
+    if (roadmap_.numNodes() >= nodeCap()) return false;
     VecX q;
     if (!sampleValid(q)) {
       ++stats_.consecutiveFailures;
@@ -24,9 +24,7 @@ public:
     for (int i : near) {
       // Same-component links add cycles only; skip them to save checks.
       if (roadmap_.component(i) == roadmap_.component(n)) continue;
-      if (connectable(q, roadmap_.node(i).q)) {
-        roadmap_.addEdge(n, i, space_.pathLength(q, roadmap_.node(i).q));
-      }
+      addLink(n, i, probe(q, roadmap_.node(i).q));
     }
     // A node that merged nothing and saw nothing is a "failure" only for the stop criterion's sake when it
     // connected to an existing component (the region was already covered).

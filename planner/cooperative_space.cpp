@@ -26,6 +26,8 @@ CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
   }
   const VecX start = toReducedVector(s, s.start);
   const Pose obj = sys.objectPose(start);
+  startYaw_ = yawOfPose(obj);
+  goalYaw_ = yawOfPose(sys.objectPose(toReducedVector(s, s.goal)));
   for (int c = 0; c < sys.numCharacters(); ++c) {
     const Vec3 b = sys.base(start, c);
     const Vec3 local = obj.inverse() * Vec3(b.x(), b.y(), 0);
@@ -92,7 +94,7 @@ bool CooperativeSpace::sampleBase(Rng& rng, const VecX& q, int c, Vec3& base) co
     const Vec3 local(rel.x() + rng.uniform(-magic::kPlacementSpread, magic::kPlacementSpread),
                      rel.y() + rng.uniform(-magic::kPlacementSpread, magic::kPlacementSpread), 0);
     const Vec3 w = object * local;
-    base = Vec3(w.x(), w.y(), wrapAngle(yaw + rel.z() + rng.uniform(-0.7, 0.7) * magic::kHeadingTolerance));
+    base = Vec3(w.x(), w.y(), wrapAngle(yaw + rel.z() + rng.uniform(-1, 1) * magic::kHeadingJitter));
     trial.segment<3>(sys_.baseIndex(c)) = base;
     if (carrierOk(trial, c, object)) return true;
   }
@@ -107,20 +109,41 @@ bool CooperativeSpace::sample(Rng& rng, VecX& q) const {
     q[0] = rng.uniform(lo[0], hi[0]);
     q[1] = rng.uniform(lo[1], hi[1]);
     q[2] = rng.uniform(std::max(lo[2], zMin_), std::min(hi[2], zMax_));
+    // Half the headings near the start's or the goal's: carriers mostly keep the heading the task sets them
+    // (through a doorway, along a corridor), and those are the samples narrow passages need.
+    double yaw = rng.uniform(-kPi, kPi);
+    if (rng.uniform() < magic::kQueryYawShare)
+      yaw = wrapAngle((rng.uniform() < 0.5 ? startYaw_ : goalYaw_) + rng.uniform(-1, 1) * magic::kQueryYawSpread);
     if (sys_.horizontal()) {
-      q[3] = rng.uniform(-kPi, kPi);
+      q[3] = yaw;
     } else {
       q[3] = rng.uniform(lo[3], hi[3]);
       q[4] = rng.uniform(lo[4], hi[4]);
-      q[5] = rng.uniform(-kPi, kPi);
+      q[5] = yaw;
     }
-    bool ok = true;
-    for (int c = 0; c < sys_.numCharacters() && ok; ++c) {
-      Vec3 b;
-      ok = sampleBase(rng, q, c, b);
-      if (ok) q.segment<3>(sys_.baseIndex(c)) = b;
-    }
-    if (ok && sys_.withinBounds(q) && satisfied(q)) return true;
+    if (placeBases(rng, q)) return true;
+  }
+  return false;
+}
+
+bool CooperativeSpace::placeBases(Rng& rng, VecX& q) const {
+  for (int c = 0; c < sys_.numCharacters(); ++c) {
+    Vec3 b;
+    if (!sampleBase(rng, q, c, b)) return false;
+    q.segment<3>(sys_.baseIndex(c)) = b;
+  }
+  return sys_.withinBounds(q) && satisfied(q);
+}
+
+bool CooperativeSpace::sampleNear(Rng& rng, const VecX& centre, double spread, double yawSpread, VecX& q) const {
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    q = centre;
+    q[0] += spread * rng.normal();
+    q[1] += spread * rng.normal();
+    q[2] = std::clamp(q[2] + 0.3 * spread * rng.normal(), zMin_, zMax_);
+    const int yawIndex = sys_.horizontal() ? 3 : 5;
+    q[yawIndex] = wrapAngle(q[yawIndex] + yawSpread * rng.normal());
+    if (placeBases(rng, q)) return true;
   }
   return false;
 }

@@ -14,9 +14,15 @@ namespace porter::planner {
 namespace magic {
 /// A character's heading may differ from its heading relative to the object at the start by at most this
 /// (radians): it keeps facing its grasps the way the user set it up, so the arms' IK keeps its branch.
-constexpr double kHeadingTolerance = 0.6;
+constexpr double kHeadingTolerance = 0.9;
+/// Samples turn a base by at most this from its start heading relative to the object (radians); the tolerance
+/// above leaves the local paths room to curve.
+constexpr double kHeadingJitter = 0.25;
 /// Half-size of the region, around the start's relative placement, where a base is sampled (metres).
-constexpr double kPlacementSpread = 0.25;
+constexpr double kPlacementSpread = 0.1;
+/// Share of samples whose object heading is drawn near the start's or the goal's, and how near (radians).
+constexpr double kQueryYawShare = 0.5;
+constexpr double kQueryYawSpread = 0.5;
 /// Bases tried per character before a sample is given up.
 constexpr int kBaseTries = 12;
 }  // namespace magic
@@ -45,6 +51,8 @@ public:
   bool satisfied(const VecX& q) const;
   /// A configuration drawn inside the limits (collisions are not checked); false when none could be built.
   bool sample(Rng& rng, VecX& q) const;
+  /// Same, with the object drawn around `centre`'s object (Gaussian, spreads in metres and radians).
+  bool sampleNear(Rng& rng, const VecX& centre, double spread, double yawSpread, VecX& q) const;
 
   const std::vector<LinkExtension>& links() const { return links_; }
   std::vector<WorldShell> shells(const VecX& q) const;
@@ -62,12 +70,14 @@ private:
     Vec3 relative;   ///< base in the object's frame at the start: (x, y, heading - object yaw)
   };
   bool sampleBase(Rng& rng, const VecX& q, int c, Vec3& base) const;
+  bool placeBases(Rng& rng, VecX& q) const;
   bool carrierOk(const VecX& q, int c, const Pose& object) const;
 
   const ReducedSystem& sys_;
   std::vector<Carrier> carriers_;
   std::vector<LinkExtension> links_;
   double zMin_ = 0, zMax_ = 0;
+  double startYaw_ = 0, goalYaw_ = 0;
 };
 
 }  // namespace porter::planner

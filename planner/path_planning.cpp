@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/scene_json.hpp"
+#include "planner/guide_path.hpp"
 
 namespace porter::planner {
 
@@ -17,6 +18,13 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+PlannerOptions PathPlanningOptions::defaultPlannerOptions() {
+  PlannerOptions o;
+  o.maxNodes = 400;
+  o.maxConnectDistance = 4.0;  // metres of the reduced metric: a few body lengths
+  return o;
+}
 
 PathPlanning::PathPlanning(const Scene& scene, PathPlanningOptions options)
     : scene_(scene), options_(std::move(options)), smoothRng_(1) {
@@ -42,6 +50,12 @@ void PathPlanning::learn(const StopFn& stop, const std::function<void(double)>& 
     planner_->setRoadmap(Roadmap::load(options_.roadmapFile, fingerprint()));
     loaded_ = true;
   } else {
+    // The lattice guide first: it tells the sampler where the narrow passages are.
+    guide_ = findGuidePath(*space_);
+    if (guide_.found) {
+      space_->setGuide(guide_.configurations);
+      planner_->seed(guide_.configurations);
+    }
     planner_->learn(stop, progress);
     if (!options_.roadmapFile.empty() && !(stop && stop())) planner_->roadmap().save(options_.roadmapFile, fingerprint());
   }

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "planner/guide_path.hpp"
 #include "planner/path.hpp"
 #include "planner/planner.hpp"
 #include "planner/reduced_space.hpp"
@@ -16,7 +17,8 @@ struct PathPlanningOptions {
   std::uint64_t seed = 0;       ///< 0: the scene's
   std::string roadmapFile;      ///< load from here when it exists and fits, save there after learning
   int shortcutIterations = 60;
-  PlannerOptions plannerOptions;
+  PlannerOptions plannerOptions = defaultPlannerOptions();
+  static PlannerOptions defaultPlannerOptions();
 };
 
 struct PathPlanningTimes {
@@ -55,6 +57,7 @@ public:
   ReducedSpace& space() { return *space_; }
   Planner& planner() { return *planner_; }
   const Roadmap& roadmap() const { return planner_->roadmap(); }
+  const GuidePath& guide() const { return guide_; }
   std::uint64_t collisionChecks() const { return space_->collisionChecks(); }
 
 private:
@@ -67,6 +70,7 @@ private:
   Path raw_, smooth_;
   std::vector<int> rawNodes_;
   Trajectory trajectory_;
+  GuidePath guide_;
   PathPlanningTimes times_;
   std::string reason_;
   bool loaded_ = false;

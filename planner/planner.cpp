@@ -24,9 +24,40 @@ double Planner::progress() const {
   return std::min(1.0, static_cast<double>(stats_.consecutiveFailures) / std::max(1, options_.maxFailures));
 }
 
-bool Planner::connectable(const VecX& a, const VecX& b) {
-  if (!space_.checkMotion(a, b)) return false;
-  return space_.symmetric() || space_.checkMotion(b, a);
+Planner::Link Planner::probe(const VecX& a, const VecX& b) {
+  Link l;
+  if (space_.distance(a, b) > options_.maxConnectDistance) return l;
+  l.forward = space_.checkMotion(a, b);
+  l.backward = space_.symmetric() ? l.forward : space_.checkMotion(b, a);
+  return l;
+}
+
+void Planner::addLink(int a, int b, const Link& l) {
+  const VecX& qa = roadmap_.node(a).q;
+  const VecX& qb = roadmap_.node(b).q;
+  if (l.forward && l.backward && space_.symmetric()) {
+    roadmap_.addEdge(a, b, space_.pathLength(qa, qb));
+    return;
+  }
+  if (l.forward) roadmap_.addEdge(a, b, space_.pathLength(qa, qb), true);
+  if (l.backward) roadmap_.addEdge(b, a, space_.pathLength(qb, qa), true);
+}
+
+void Planner::seed(const std::vector<VecX>& chain) {
+  std::vector<int> added;
+  for (const VecX& q : chain) {
+    if (!space_.isValid(q)) continue;
+    const int n = roadmap_.addNode(q, NodeKind::Guide);
+    // Link to the last few seeds: a failed step can be bridged by the one before.
+    for (int k = static_cast<int>(added.size()) - 1, tries = 0; k >= 0 && tries < 3; --k, ++tries) {
+      const Link l = probe(roadmap_.node(added[k]).q, q);
+      if (l.any()) {
+        addLink(added[k], n, l);
+        break;
+      }
+    }
+    added.push_back(n);
+  }
 }
 
 std::vector<int> Planner::nearest(const VecX& q, int k) const {
@@ -64,52 +95,55 @@ QueryResult Planner::query(const VecX& start, const VecX& goal, const StopFn& st
   roadmap_.removeQueryNodes();
   const int s = roadmap_.addNode(start, NodeKind::Query);
   const int g = roadmap_.addNode(goal, NodeKind::Query);
-  if (connectable(start, goal)) roadmap_.addEdge(s, g, space_.pathLength(start, goal));
-  // Connect each query node to its nearest nodes: a few tries per component, none once joined to it.
-  auto link = [&](int qn) {
+  addLink(s, g, probe(start, goal));
+  // Links each query node to its nearest nodes: a few tries per component, none once joined to it.
+  auto link = [&](int qn, int from) {
     std::map<int, int> tries;
     int attempts = 0;
     for (int i : nearest(roadmap_.node(qn).q, -1)) {
+      if (i < from) continue;
       if (attempts >= options_.queryNeighbours) break;
       const int c = roadmap_.component(i);
-      if (roadmap_.component(qn) == c || tries[c] >= 3) continue;
+      if (tries[c] >= 3) continue;
       ++tries[c];
       ++attempts;
-      if (connectable(roadmap_.node(qn).q, roadmap_.node(i).q))
-        roadmap_.addEdge(qn, i, space_.pathLength(roadmap_.node(qn).q, roadmap_.node(i).q));
+      addLink(qn, i, probe(roadmap_.node(qn).q, roadmap_.node(i).q));
     }
   };
-  link(s);
-  link(g);
-  long extra = 0;
-  while (roadmap_.component(s) != roadmap_.component(g)) {
+  link(s, 0);
+  link(g, 0);
+  auto heuristic = [&](int n) { return space_.distance(roadmap_.node(n).q, goal); };
+  struct Phase {
+    bool& flag;
+    explicit Phase(bool& f) : flag(f) { flag = true; }
+    ~Phase() { flag = false; }
+  } phase(querying_);
+  for (long extra = 0;; ++extra) {
+    if (roadmap_.component(s) == roadmap_.component(g)) {
+      if (const auto path = roadmap_.shortestPath(s, g, heuristic)) {
+        stats_.collisionChecks = space_.collisionChecks();
+        r.success = true;
+        r.nodes = *path;
+        for (int n : *path) r.waypoints.push_back(roadmap_.node(n).q);
+        return r;
+      }
+    }
     if ((stop && stop()) || extra >= options_.maxQueryIterations) {
       r.reason = stop && stop() ? "stopped before start and goal were connected"
                                 : "start and goal are not connected: the roadmap found no way between them";
+      stats_.collisionChecks = space_.collisionChecks();
       return r;
     }
-    // Learn more, then retry linking the query nodes to what was added.
+    // Learn more, then link the query nodes to what was added.
     const int before = roadmap_.numNodes();
-    step();
-    ++extra;
-    for (int i = before; i < roadmap_.numNodes(); ++i) {
-      for (int qn : {s, g}) {
-        if (roadmap_.component(qn) == roadmap_.component(i)) continue;
-        if (connectable(roadmap_.node(qn).q, roadmap_.node(i).q))
-          roadmap_.addEdge(qn, i, space_.pathLength(roadmap_.node(qn).q, roadmap_.node(i).q));
-      }
+    if (!step() && roadmap_.numNodes() >= nodeCap()) {
+      r.reason = "start and goal are not connected after " + std::to_string(roadmap_.numNodes()) + " roadmap nodes";
+      stats_.collisionChecks = space_.collisionChecks();
+      return r;
     }
+    for (int i = before; i < roadmap_.numNodes(); ++i)
+      for (int qn : {s, g}) addLink(qn, i, probe(roadmap_.node(qn).q, roadmap_.node(i).q));
   }
-  stats_.collisionChecks = space_.collisionChecks();
-  const auto path = roadmap_.shortestPath(s, g, [&](int n) { return space_.distance(roadmap_.node(n).q, goal); });
-  if (!path) {
-    r.reason = "no path in the roadmap";
-    return r;
-  }
-  r.success = true;
-  r.nodes = *path;
-  for (int n : *path) r.waypoints.push_back(roadmap_.node(n).q);
-  return r;
 }
 
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
 // Roadmap planners: stepwise and interruptible (solve over step()), with learning and query apart (§3.1.2).
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,10 +19,14 @@ struct PlannerOptions {
   /// free space the roadmap sees is then about 1 - 1/maxFailures (Siméon et al. 2000).
   int maxFailures = 60;
   int maxNodes = 5000;          ///< hard cap on roadmap nodes
+  /// Local paths are only tried between configurations closer than this (the space's distance): longer ones are
+  /// rarely valid and cost the most to check.
+  double maxConnectDistance = std::numeric_limits<double>::infinity();
   int neighbours = 10;          ///< basic PRM: nearest nodes tried for each new node
   double rrtStep = 0.5;         ///< RRT-Connect: extension step, in the space's distance
   int queryNeighbours = 12;     ///< nearest roadmap nodes tried when connecting a query configuration
   int maxQueryIterations = 20000;  ///< learning steps a query may add before it gives up
+  int maxQueryNodes = 2000;        ///< nodes a query may add beyond maxNodes while it learns more
 };
 
 struct PlannerStats {
@@ -53,6 +58,10 @@ public:
   /// Connects start and goal to the roadmap and searches it (A*); learns more while they are not connected.
   virtual QueryResult query(const VecX& start, const VecX& goal, const StopFn& stop = nullptr);
 
+  /// Seeds the roadmap with a chain of configurations (a guide path): each valid one becomes a Guide node,
+  /// linked to the previous ones it can reach.
+  void seed(const std::vector<VecX>& chain);
+
   Roadmap& roadmap() { return roadmap_; }
   const Roadmap& roadmap() const { return roadmap_; }
   void setRoadmap(Roadmap r) { roadmap_ = std::move(r); }
@@ -60,8 +69,16 @@ public:
   Space& space() { return space_; }
 
 protected:
-  /// Valid local path between two configurations in the direction needed (both ways when not symmetric).
-  bool connectable(const VecX& a, const VecX& b);
+  /// Which ways the local paths between a and b are valid.
+  struct Link {
+    bool forward = false;   ///< a to b
+    bool backward = false;  ///< b to a
+    bool any() const { return forward || backward; }
+  };
+  /// Tests the local path a→b, and b→a when the space is not symmetric (only within maxConnectDistance).
+  Link probe(const VecX& a, const VecX& b);
+  /// Adds the edges of a probed link between nodes a and b.
+  void addLink(int a, int b, const Link& link);
   /// Indices of roadmap nodes sorted by distance to q (the first `k`; all when k < 0).
   std::vector<int> nearest(const VecX& q, int k) const;
   /// Draws samples until a valid one (bounded); false when none was found.
@@ -72,6 +89,9 @@ protected:
   PlannerOptions options_;
   Roadmap roadmap_;
   PlannerStats stats_;
+  /// Node cap of the current phase: maxNodes while learning, more while a query learns on.
+  int nodeCap() const { return options_.maxNodes + (querying_ ? options_.maxQueryNodes : 0); }
+  bool querying_ = false;
 };
 
 /// Creates a planner by name: "visprm" (default of the paper), "prm", "rrtconnect", or a plugin's name.

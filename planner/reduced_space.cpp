@@ -11,6 +11,10 @@ ReducedSpace::ReducedSpace(const Scene& scene)
 
 VecX ReducedSpace::sample(Rng& rng) {
   VecX q;
+  if (!guide_.empty() && rng.uniform() < magic::kGuideShare) {
+    const VecX& c = guide_[rng.uniformInt(0, static_cast<int>(guide_.size()) - 1)];
+    if (coop_.sampleNear(rng, c, magic::kGuideSpread, magic::kGuideYawSpread, q)) return q;
+  }
   if (coop_.sample(rng, q)) return q;
   // The guided sampler failed (a very constrained system): hand back a uniform configuration; it will be
   // rejected by isValid and counted as a failed sample.
@@ -69,6 +73,7 @@ int ReducedSpace::resolutionSteps(double length) const {
 }
 
 bool ReducedSpace::checkMotion(const VecX& a, const VecX& b) {
+  if (!sys_.forwardFeasible(a, b)) return false;
   const CompositePath path(sys_, a, b);
   if (path.tooSharpForMannequins()) return false;
   const int n = resolutionSteps(path.length());

@@ -5,12 +5,20 @@
 // scene's resolution. Every collision query is counted.
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/collision_world.hpp"
 #include "planner/cooperative_space.hpp"
 #include "planner/space.hpp"
 
 namespace porter::planner {
+
+namespace magic {
+/// Share of samples drawn around the guide path, and their spread (metres, radians).
+constexpr double kGuideShare = 0.5;
+constexpr double kGuideSpread = 0.15;
+constexpr double kGuideYawSpread = 0.15;
+}  // namespace magic
 
 class ReducedSpace final : public Space {
 public:
@@ -30,6 +38,9 @@ public:
   const ReducedSystem& system() const { return sys_; }
   const CooperativeSpace& cooperative() const { return coop_; }
   CollisionWorld& world() { return *world_; }
+  /// Configurations that samples are drawn around (half of them): a guide path through the narrow passages.
+  void setGuide(std::vector<VecX> guide) { guide_ = std::move(guide); }
+  const std::vector<VecX>& guide() const { return guide_; }
   /// Why q is invalid, in words (empty when valid); for reports and the studio.
   std::string whyInvalid(const VecX& q);
   /// Number of configurations a local path of this length is checked at.
@@ -44,6 +55,7 @@ private:
   CooperativeSpace coop_;
   std::unique_ptr<CollisionWorld> world_;
   mutable std::optional<CompositePath> cache_;
+  std::vector<VecX> guide_;
 };
 
 }  // namespace porter::planner

@@ -101,7 +101,7 @@ double ReducedSystem::distance(const VecX& a, const VecX& b) const {
   double d = objectDistance(objectConfig(a), objectConfig(b), rotationWeight_);
   for (int c = 0; c < numCharacters(); ++c) {
     const Vec3 da = base(a, c), db = base(b, c);
-    d += (da.head<2>() - db.head<2>()).norm() + 0.3 * std::abs(wrapAngle(db.z() - da.z()));
+    d += (da.head<2>() - db.head<2>()).norm() + magic::kHeadingWeight * std::abs(wrapAngle(db.z() - da.z()));
   }
   return d;
 }
@@ -110,6 +110,22 @@ double ReducedSystem::turningRadius(int c) const {
   if (scene_.parameters.turningRadius > 0) return scene_.parameters.turningRadius;
   const double r = character(c).turningRadius;
   return r > 0 ? r : 0.5;
+}
+
+bool ReducedSystem::forwardFeasible(const VecX& a, const VecX& b) const {
+  for (int c = 0; c < numCharacters(); ++c) {
+    if (!isMannequin(c)) continue;
+    const Vec3 pa = base(a, c), pb = base(b, c);
+    const Vec2 chord = pb.head<2>() - pa.head<2>();
+    const double len = chord.norm();
+    if (len < 1e-9) {
+      if (std::abs(wrapAngle(pb.z() - pa.z())) > 1e-9) return false;  // turning on the spot isn't walking
+      continue;
+    }
+    const Vec2 ha(std::cos(pa.z()), std::sin(pa.z())), hb(std::cos(pb.z()), std::sin(pb.z()));
+    if (chord.dot(ha) < magic::kForwardCosine * len || chord.dot(hb) < magic::kForwardCosine * len) return false;
+  }
+  return true;
 }
 
 CompositePath ReducedSystem::steer(const VecX& a, const VecX& b) const { return CompositePath(*this, a, b); }
@@ -130,7 +146,10 @@ CompositePath::CompositePath(const ReducedSystem& sys, const VecX& a, const VecX
     if (same) {
       p = std::make_unique<StillPath>(pa);
     } else if (sys.isMannequin(c)) {
-      auto bz = std::make_unique<BezierPath>(bezierSteer(pa, pb, sys.scene().parameters.bezierDistance));
+      // The user distance of §5.1, shortened on short steps so that a step aside doesn't loop.
+      const double chord = std::hypot(pb.x - pa.x, pb.y - pa.y);
+      const double handle = std::min(sys.scene().parameters.bezierDistance, magic::kBezierHandleShare * chord);
+      auto bz = std::make_unique<BezierPath>(bezierSteer(pa, pb, std::max(handle, 1e-3)));
       maxMannequinCurvature_ = std::max(maxMannequinCurvature_, bz->maxCurvature());
       p = std::move(bz);
     } else {

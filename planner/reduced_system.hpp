@@ -15,7 +15,15 @@ namespace porter::planner {
 namespace magic {
 /// A mannequin turns on a curve of radius at least this (metres); sharper Bezier curves are refused because the
 /// locomotion controller has no clip for them (§6.1 notes feet sliding in sharp turns).
-constexpr double kMannequinMinTurnRadius = 0.2;
+constexpr double kMannequinMinTurnRadius = 0.02;
+/// The inner Bezier control points sit at most this share of the chord from the ends (§5.1's user distance
+/// otherwise): long handles on short steps make loops no walker follows.
+constexpr double kBezierHandleShare = 0.33;
+/// Metres per radian of a base's heading change in the metric: turning round costs as much as walking a few
+/// steps, so nearest neighbours face the same way.
+constexpr double kHeadingWeight = 1.0;
+/// A walker's step must head within acos(this) of its start and goal headings (forwardFeasible).
+constexpr double kForwardCosine = -2.0;
 /// Roll and pitch of a free (not horizontal) object are sampled within ± this (radians).
 constexpr double kFreeObjectTilt = 0.6;
 }  // namespace magic
@@ -56,6 +64,9 @@ public:
   /// Reeds–Shepp turning radius of character c (robots).
   double turningRadius(int c) const;
 
+  /// Cheap necessary condition for the mannequins' forward-only Bezier curves from a to b: every walker's step
+  /// goes forward of its start heading and arrives along its goal heading (else the curve loops back).
+  bool forwardFeasible(const VecX& a, const VecX& b) const;
   /// The composite local path from a to b.
   CompositePath steer(const VecX& a, const VecX& b) const;
   /// False when every body's local path reversed is the path the other way (no mannequin).

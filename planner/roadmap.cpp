@@ -26,8 +26,8 @@ int Roadmap::find(int i) const {
   return i;
 }
 
-int Roadmap::addEdge(int a, int b, double cost) {
-  edges_.push_back({a, b, cost, false});
+int Roadmap::addEdge(int a, int b, double cost, bool directed) {
+  edges_.push_back({a, b, cost, directed, false});
   const int e = static_cast<int>(edges_.size()) - 1;
   adjacency_.at(a).push_back(e);
   adjacency_.at(b).push_back(e);
@@ -99,6 +99,7 @@ std::optional<std::vector<int>> Roadmap::shortestPath(int a, int b, const std::f
     if (n == b) break;
     for (int e : adjacency_[n]) {
       const RoadmapEdge& ed = edges_[e];
+      if (ed.directed && ed.a != n) continue;  // one way only
       const int m = ed.a == n ? ed.b : ed.a;
       const double gm = g[n] + ed.cost;
       if (gm < g[m]) {
@@ -130,24 +131,26 @@ void Roadmap::removeQueryNodes() {
   componentsStale_ = false;
   for (const RoadmapEdge& e : edges) {
     if (e.removed) continue;
-    addEdge(e.a, e.b, e.cost);
+    addEdge(e.a, e.b, e.cost, e.directed);
   }
 }
 
 void Roadmap::save(const std::string& path, const std::string& fingerprint) const {
   nlohmann::json j;
   j["format"] = "porter-roadmap-1";
+  j["edge_layout"] = "[from, to, cost, directed]";
   j["fingerprint"] = fingerprint;
   auto& nodes = j["nodes"] = nlohmann::json::array();
   for (const RoadmapNode& n : nodes_) {
     if (n.kind == NodeKind::Query) continue;
-    nodes.push_back({{"kind", n.kind == NodeKind::Guard ? "guard" : "connector"},
+    const char* kind = n.kind == NodeKind::Guard ? "guard" : n.kind == NodeKind::Guide ? "guide" : "connector";
+    nodes.push_back({{"kind", kind},
                      {"q", std::vector<double>(n.q.data(), n.q.data() + n.q.size())}});
   }
   auto& edges = j["edges"] = nlohmann::json::array();
   for (const RoadmapEdge& e : edges_)
     if (!e.removed && nodes_[e.a].kind != NodeKind::Query && nodes_[e.b].kind != NodeKind::Query)
-      edges.push_back({e.a, e.b, e.cost});
+      edges.push_back({e.a, e.b, e.cost, e.directed ? 1 : 0});
   std::ofstream out(path);
   if (!out) throw Error(path, "", "cannot write the roadmap file");
   out << j.dump() << "\n";
@@ -166,18 +169,18 @@ Roadmap Roadmap::load(const std::string& path, const std::string& fingerprint) {
   int dim = -1;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string kind = nodes[i]["kind"].string();
-    if (kind != "guard" && kind != "connector") nodes[i]["kind"].fail("\"guard\" or \"connector\"");
+    if (kind != "guard" && kind != "connector" && kind != "guide") nodes[i]["kind"].fail("\"guard\", \"connector\" or \"guide\"");
     const VecX q = nodes[i]["q"].vector();
     if (dim >= 0 && q.size() != dim) nodes[i]["q"].fail(std::to_string(dim) + " numbers");
     dim = static_cast<int>(q.size());
-    r.addNode(q, kind == "guard" ? NodeKind::Guard : NodeKind::Connector);
+    r.addNode(q, kind == "guard" ? NodeKind::Guard : kind == "guide" ? NodeKind::Guide : NodeKind::Connector);
   }
   const JsonNode edges = root["edges"];
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const int a = edges[i][0].integer(), b = edges[i][1].integer();
     if (a < 0 || a >= r.numNodes() || b < 0 || b >= r.numNodes())
       throw Error(path, edges[i].path(), "edge names a node that does not exist");
-    r.addEdge(a, b, edges[i][2].number());
+    r.addEdge(a, b, edges[i][2].number(), edges[i].raw().size() > 3 && edges[i][3].integer() != 0);
   }
   return r;
 }

@@ -9,7 +9,8 @@
 
 namespace porter::planner {
 
-enum class NodeKind { Guard, Connector, Query };
+/// Guard and Connector as in Visibility PRM; Guide: seeded from a guide path; Query: a query's start or goal.
+enum class NodeKind { Guard, Connector, Guide, Query };
 
 struct RoadmapNode {
   VecX q;
@@ -19,13 +20,15 @@ struct RoadmapNode {
 struct RoadmapEdge {
   int a = -1, b = -1;
   double cost = 0;
-  bool removed = false;  ///< failure recovery (§5.4) removes edges without renumbering
+  bool directed = false;  ///< only from a to b (a forward-only walker can't walk the local path back)
+  bool removed = false;   ///< failure recovery (§5.4) removes edges without renumbering
 };
 
 class Roadmap {
 public:
   int addNode(const VecX& q, NodeKind kind);
-  int addEdge(int a, int b, double cost);
+  /// An edge a-b; `directed`: usable from a to b only.
+  int addEdge(int a, int b, double cost, bool directed = false);
   /// Removes the edge joining a and b (either direction); false when there is none.
   bool removeEdge(int a, int b);
 
@@ -38,7 +41,8 @@ public:
   /// Live edges leaving node i, as indices into edges().
   const std::vector<int>& incident(int i) const { return adjacency_.at(i); }
 
-  /// Connected component of node i (ids are representatives; equal ids = same component).
+  /// Connected component of node i, ignoring edge directions (ids are representatives; equal ids = same
+  /// component). A directed roadmap may still have no path between two nodes of one component.
   int component(int i) const;
   int numComponents() const;
 

@@ -76,9 +76,13 @@ private:
     const VecX& qn = roadmap_.node(near).q;
     const double d = space_.distance(qn, target);
     if (d < 1e-9) return -1;
-    const VecX q = d <= options_.rrtStep ? target : space_.interpolate(qn, target, options_.rrtStep / d);
+    // The start tree walks forward from its nodes; the goal tree's edges lead into its nodes, so it grows along
+    // the local path from the target into qn (what matters for forward-only walkers).
+    const double f = options_.rrtStep / d;
+    const VecX q = d <= options_.rrtStep ? target
+                   : tree == 0 ? space_.interpolate(qn, target, f)
+                               : space_.interpolate(target, qn, 1 - f);
     if (!space_.isValid(q)) return -1;
-    // The start tree moves forward from its nodes; the goal tree's edges are walked towards the goal.
     const bool ok = tree == 0 ? space_.checkMotion(qn, q) : space_.checkMotion(q, qn);
     if (!ok) return -1;
     return add(q, tree, near);

@@ -15,7 +15,7 @@ public:
 
   bool step() override {
     ++stats_.iterations;
-    if (roadmap_.numNodes() >= options_.maxNodes) return false;
+    if (roadmap_.numNodes() >= nodeCap()) return false;
     VecX q;
     if (!sampleValid(q)) {
       ++stats_.consecutiveFailures;
@@ -23,14 +23,18 @@ public:
     }
     // For each component, the first guard (nearest first) that sees q.
     std::vector<int> seenGuard;      // one guard per component that sees q
+    std::vector<Link> seenLink;
     std::vector<int> seenComponent;
     for (int i : nearest(q, -1)) {
       const RoadmapNode& n = roadmap_.node(i);
-      if (n.kind != NodeKind::Guard) continue;
+      if (n.kind != NodeKind::Guard && n.kind != NodeKind::Guide) continue;  // guide nodes guard their stretch
       const int c = roadmap_.component(i);
       if (std::find(seenComponent.begin(), seenComponent.end(), c) != seenComponent.end()) continue;
-      if (connectable(q, n.q)) {
+      if (space_.distance(q, n.q) > options_.maxConnectDistance) break;  // sorted: the rest are farther
+      const Link l = probe(q, n.q);
+      if (l.any()) {
         seenGuard.push_back(i);
+        seenLink.push_back(l);
         seenComponent.push_back(c);
       }
     }
@@ -39,7 +43,7 @@ public:
       stats_.consecutiveFailures = 0;
     } else if (seenGuard.size() >= 2) {
       const int c = roadmap_.addNode(q, NodeKind::Connector);  // joins components
-      for (int g : seenGuard) roadmap_.addEdge(c, g, space_.pathLength(q, roadmap_.node(g).q));
+      for (std::size_t k = 0; k < seenGuard.size(); ++k) addLink(c, seenGuard[k], seenLink[k]);
       stats_.consecutiveFailures = 0;
     } else {
       ++stats_.consecutiveFailures;  // seen by one component only: adds nothing

@@ -116,7 +116,7 @@ def mannequin():
           [0.0], [D(145)], axis=[0, 0, -s], collision=[capsule_along_x(0.04, forearm - 0.08, 0.04)])
         pron_lo, pron_hi = D(-85), D(85)
         j(f"{p}_wrist", "spherical", f"{p}_forearm", f"{p}_hand", origin((forearm, 0, 0)), "grasp",
-          [pron_lo, D(-70), D(-30)], [pron_hi, D(70), D(30)],
+          [pron_lo, D(-70), D(-30) if side > 0 else D(-40)], [pron_hi, D(70), D(40) if side > 0 else D(30)],
           collision=[box((hand / 2 - 0.005, 0.04, 0.015), (hand / 2, 0, 0))])
         arms.append((p, side))
 
@@ -163,7 +163,9 @@ def mannequin():
     return {"name": "mannequin", "kind": "mannequin", "height": H, "scalable": True,
             "doc": "Walking mannequin of §4.1: 20 bodies, 53 DOFs; see scripts/make_characters.py.",
             "joints": joints, "frames": frames, "arms": arm_defs, "rest": rest,
-            "locomotion_bound": {"type": "cylinder", "radius": 0.3, "height": round(pelvis_z + 0.1, 4)}}
+            # The legs swing fore and aft, the hips are narrow: a box bounds the locomotion DOFs more tightly than a
+            # cylinder, which matters in doorways.
+            "locomotion_bound": {"type": "box", "half_extents": [0.3, 0.2, round((pelvis_z + 0.03) / 2, 4)]}}
 
 
 def mobile_manipulator():
