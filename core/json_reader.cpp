@@ -25,8 +25,18 @@ json JsonNode::parseText(const std::string& text, const std::string& file) {
     std::string what = e.what();
     const auto p = what.find("syntax error");
     throw Error(file, "line " + std::to_string(line), "invalid JSON: " + (p == std::string::npos ? what : what.substr(p)));
-  } catch (const json::exception& e) {  // e.g. a number out of range (1e999)
-    throw Error(file, "", std::string("invalid JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    // Errors outside parse_error (a number literal that overflows a double: "1e999") carry no position; find
+    // the literal they quote.
+    const std::string what = e.what();
+    std::string where;
+    const auto q0 = what.find('\''), q1 = q0 == std::string::npos ? q0 : what.find('\'', q0 + 1);
+    if (q1 != std::string::npos) {
+      const auto at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
+      if (at != std::string::npos) where = "line " + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n'));
+    }
+    const auto p = what.find("] ");
+    throw Error(file, where, (p == std::string::npos ? what : what.substr(p + 2)) + " (expected a finite number)");
   }
 }
 

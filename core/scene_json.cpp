@@ -448,23 +448,8 @@ void print(std::string& out, const json& j, std::size_t indent) {
 
 namespace {
 
-/// JsonNode::parseText, plus the errors nlohmann reports outside parse_error (a number literal that overflows a
-/// double: "1e999"), located by their literal.
-json parseDocument(const std::string& text, const std::string& name) {
-  try {
-    return JsonNode::parseText(text, name);
-  } catch (const json::exception& e) {
-    const std::string what = e.what();
-    std::string where;
-    const auto q0 = what.find('\''), q1 = q0 == std::string::npos ? q0 : what.find('\'', q0 + 1);
-    if (q1 != std::string::npos) {
-      const auto at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
-      if (at != std::string::npos) where = "line " + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n'));
-    }
-    const auto p = what.find("] ");
-    throw Error(name, where, (p == std::string::npos ? what : what.substr(p + 2)) + " (expected a finite number)");
-  }
-}
+/// The document, with every JSON library error turned into porter::Error (JsonNode::parseText).
+json parseDocument(const std::string& text, const std::string& name) { return JsonNode::parseText(text, name); }
 
 }  // namespace
 
