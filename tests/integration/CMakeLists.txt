@@ -3,8 +3,9 @@ add_executable(porter_integration_tests
   cli_runner.cpp
   test_cli_info.cpp
   test_cli_plan.cpp
+  test_stage_plan.cpp
 )
-target_link_libraries(porter_integration_tests PRIVATE porter_core GTest::gtest_main)
+target_link_libraries(porter_integration_tests PRIVATE porter_planner GTest::gtest_main)
 target_compile_definitions(porter_integration_tests PRIVATE
   PORTER_BIN="$<TARGET_FILE:porter>" PORTER_DATA_DIR="${PORTER_DATA_DIR}" PORTER_SHARED_DIR="${PORTER_SHARED_DIR}")
 add_dependencies(porter_integration_tests porter)

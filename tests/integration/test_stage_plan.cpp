@@ -1,0 +1,40 @@
+// Stage I on the shipped scenes, through the library: success over seeds, and every frame of every trajectory
+// valid (collision-free reduced model, cooperative constraints held).
+#include <gtest/gtest.h>
+
+#include "core/scene_json.hpp"
+#include "planner/path_planning.hpp"
+
+using namespace porter;
+using namespace porter::planner;
+
+namespace {
+
+void planSeeds(const std::string& name, int seeds, int mustSucceed) {
+  const Scene scene = loadScene(std::string(PORTER_DATA_DIR) + "/scenes/" + name + ".json");
+  int ok = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    PathPlanningOptions o;
+    o.seed = static_cast<std::uint64_t>(seed);
+    PathPlanning plan(scene, o);
+    plan.learn();
+    if (!plan.computePath()) continue;
+    ++ok;
+    const Trajectory& t = plan.sample();
+    ASSERT_GE(t.frames.size(), 2u);
+    EXPECT_NEAR(static_cast<double>(t.frames.size()), std::floor(t.duration * t.fps) + 1, 1.01);
+    int bad = 0;
+    for (const VecX& q : t.frames) bad += !plan.space().isValid(q);
+    EXPECT_EQ(bad, 0) << name << " seed " << seed << ": invalid frames";
+    if (scene.object.keepHorizontal)  // horizontal objects have no roll or pitch coordinates at all
+      EXPECT_EQ(t.frames.front().size(), 4 + 3 * static_cast<long>(scene.characters.size()));
+  }
+  EXPECT_GE(ok, mustSucceed) << name;
+}
+
+}  // namespace
+
+TEST(StagePlan, Office) { planSeeds("office", 5, 5); }
+TEST(StagePlan, Workout) { planSeeds("workout", 5, 5); }
+TEST(StagePlan, Columns) { planSeeds("columns", 5, 5); }
+TEST(StagePlan, LivingRoom) { planSeeds("living_room", 5, 5); }
