@@ -8,5 +8,9 @@ add_library(porter_animation
   ik/human_arm_ik.cpp
   ik/robot_arm_ik.cpp
   motion/clip_analysis.cpp
+  motion/retarget.cpp
+  motion/gait_model.cpp
+  locomotion/velocity_space.cpp
+  locomotion/locomotion_controller.cpp
 )
 target_link_libraries(porter_animation PUBLIC porter_planner PRIVATE Qhull::qhull_r)

@@ -10,3 +10,5 @@ target_compile_definitions(porter PRIVATE PORTER_VERSION="${PROJECT_VERSION}")
 # Regenerates data/scenes/*.json from core/scene_builder.
 add_executable(porter_make_scenes make_scenes.cpp)
 target_link_libraries(porter_make_scenes PRIVATE porter_core)
+add_executable(porter_make_motions make_motions.cpp)
+target_link_libraries(porter_make_motions PRIVATE porter_animation)

@@ -1,9 +1,21 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and run Porter on the default scene (office).
+# The main job: install what is missing, build, then run Porter on the default scene (office): describe it,
+# plan it (stage I), and open the studio on it — or, with no display, write the outputs and say where they are.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
 bash scripts/build.sh
 scene="${1:-data/scenes/office.json}"
+out="${2:-out/$(basename "$scene" .json)}"
 ./build/cli/porter info "$scene"
+./build/cli/porter plan "$scene" --stage plan --out "$out"
+if [ -n "${DISPLAY:-}" ] && [ -x build/gui/porter-studio ]; then
+  exec ./build/gui/porter-studio "$scene"
+fi
+if [ -x build/gui/porter-studio ] && command -v xvfb-run >/dev/null 2>&1; then
+  xvfb-run -a -s "-screen 0 1280x800x24" ./build/gui/porter-studio "$scene" --screenshot "$out/studio.png" \
+    --size 1280x800 --quit 2>/dev/null || true
+fi
+echo "no display; outputs:"
+ls -1 "$out"/* | sed "s/^/  /"

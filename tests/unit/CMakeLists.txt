@@ -30,6 +30,10 @@ add_executable(porter_unit_animation
   test_clip_analysis.cpp
   test_human_arm_ik.cpp
   test_robot_arm_ik.cpp
+  test_gait_model.cpp
+  test_velocity_space.cpp
+  test_locomotion_controller.cpp
+  test_retarget.cpp
 )
 target_link_libraries(porter_unit_animation PRIVATE porter_animation GTest::gtest_main)
 target_compile_definitions(porter_unit_animation PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
