@@ -2,6 +2,8 @@
 add_library(porter_animation
   animation_module.cpp
   animation.cpp
+  body_world.cpp
+  residual_collisions.cpp
   motion/bvh.cpp
   export/gltf_export.cpp
   export/bvh_export.cpp

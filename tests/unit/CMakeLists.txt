@@ -26,6 +26,7 @@ gtest_discover_tests(porter_unit_planner DISCOVERY_MODE PRE_TEST)
 
 add_executable(porter_unit_animation
   test_animation_module.cpp
+  test_residual_collisions.cpp
   test_bvh.cpp
   test_clip_analysis.cpp
   test_human_arm_ik.cpp

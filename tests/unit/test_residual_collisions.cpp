@@ -1,0 +1,94 @@
+// Residual collisions (§5.3) on a scene built in code: a mannequin standing by a low bar, its head in the bar
+// on some frames only; the detector labels the chain and groups contiguous frames into blocks.
+#include <gtest/gtest.h>
+
+#include "animation/residual_collisions.hpp"
+#include "core/character.hpp"
+
+using namespace porter;
+using namespace porter::animation;
+
+namespace {
+
+Scene barScene() {
+  Scene s;
+  s.name = "bar";
+  EnvironmentItem floor;
+  floor.name = "floor";
+  floor.shapes.push_back(Primitive::box(Vec3(3, 3, 0.05), makePose(Vec3(0, 0, -0.06))));
+  EnvironmentItem bar;
+  bar.name = "bar";  // a bar across the path at head height, 1 m ahead
+  bar.shapes.push_back(Primitive::box(Vec3(0.05, 1.0, 0.05), makePose(Vec3(1.0, 0, 1.65))));
+  s.environment = {floor, bar};
+  s.object.name = "tray";
+  s.object.shapes.push_back(Primitive::box(Vec3(0.15, 0.15, 0.02)));
+  s.characters.push_back({"walker", "mannequin", 0, nullptr});
+  s.start.bases.push_back(Vec3::Zero());
+  s.goal.bases.push_back(Vec3::Zero());
+  s.start.object.position = s.goal.object.position = Vec3(0.5, 0, 1.0);
+  loadSceneAssets(s);
+  return s;
+}
+
+// The walker steps forward 0.1 m a frame: from x = 0 to 2 m; the bar at x = 1 m catches the head in between.
+Animation walkUnderBar(const Scene& s, int n) {
+  Animation a;
+  const Character& c = *s.characters[0].character;
+  a.characters.resize(1);
+  for (int k = 0; k < n; ++k) {
+    VecX q = c.rest;
+    q[0] = 0.1 * k;
+    a.characters[0].push_back(q);
+    a.times.push_back(k / 25.0);
+    a.object.push_back(makePose(Vec3(3, 3, 2)));  // far away: only the walker matters here
+    a.segment.push_back(0);
+  }
+  a.fps = 25;
+  return a;
+}
+
+}  // namespace
+
+TEST(ResidualCollisions, HeadInTheBarIsAnAdaptabilityBlock) {
+  const Scene s = barScene();
+  BodyWorld world(s);
+  const Animation a = walkUnderBar(s, 21);
+  const ResidualReport r = findResidualCollisions(world, a);
+  ASSERT_FALSE(r.collisions.empty());
+  bool adaptability = false;
+  for (const ChainCollision& c : r.collisions) {
+    EXPECT_GE(c.frame, 7);  // the head (r 0.1) reaches the bar (x 0.95) only once the walker is near it
+    EXPECT_LE(c.frame, 12);
+    adaptability |= c.chain == Chain::Adaptability;
+    EXPECT_NE(c.chain, Chain::Locomotion);  // the legs pass under the bar
+  }
+  EXPECT_TRUE(adaptability);
+  // One block per colliding chain, contiguous.
+  for (const CollisionBlock& b : r.blocks) {
+    EXPECT_EQ(b.character, 0);
+    EXPECT_LE(b.first, b.last);
+  }
+  EXPECT_GT(world.checks(), 0u);
+}
+
+TEST(ResidualCollisions, RestPoseTouchingPairsAreNotCollisions) {
+  const Scene s = barScene();
+  BodyWorld world(s);
+  Animation a = walkUnderBar(s, 3);  // x = 0 .. 0.2: far from the bar
+  EXPECT_TRUE(findResidualCollisions(world, a).collisions.empty());
+}
+
+TEST(ResidualCollisions, BlocksGroupContiguousFramesPerChain) {
+  std::vector<ChainCollision> c = {{3, 0, Chain::Adaptability}, {4, 0, Chain::Adaptability},
+                                   {5, 0, Chain::Adaptability}, {9, 0, Chain::Adaptability},
+                                   {4, 0, Chain::Grasp},        {4, 1, Chain::Grasp}};
+  const auto blocks = groupIntoBlocks(c);
+  ASSERT_EQ(blocks.size(), 4u);
+  int adaptBlocks = 0;
+  for (const CollisionBlock& b : blocks)
+    if (b.chain == Chain::Adaptability) {
+      ++adaptBlocks;
+      EXPECT_TRUE((b.first == 3 && b.last == 5) || (b.first == 9 && b.last == 9));
+    }
+  EXPECT_EQ(adaptBlocks, 2);
+}
