@@ -2,6 +2,7 @@ add_executable(porter
   main.cpp
   info_command.cpp
   plan_command.cpp
+  bench_command.cpp
   options.cpp
 )
 target_link_libraries(porter PRIVATE porter_animation)

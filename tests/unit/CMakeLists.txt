@@ -16,6 +16,8 @@ gtest_discover_tests(porter_unit_core DISCOVERY_MODE PRE_TEST)
 
 add_executable(porter_unit_planner
   test_planner_module.cpp
+  test_planners.cpp
+  test_reduced_space.cpp
   test_reeds_shepp.cpp
   test_bezier_steering.cpp
   test_straight_line.cpp
@@ -28,6 +30,8 @@ add_executable(porter_unit_animation
   test_animation_module.cpp
   test_residual_collisions.cpp
   test_bvh.cpp
+  test_bvh_export.cpp
+  test_gltf_export.cpp
   test_clip_analysis.cpp
   test_human_arm_ik.cpp
   test_robot_arm_ik.cpp
