@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -23,7 +24,8 @@ std::string freshDir(const std::string& name) {
 
 CliResult runPorter(const std::string& args) {
   static int n = 0;
-  const std::string dir = freshDir("run" + std::to_string(++n));
+  // ctest runs every test in its own process: the pid keeps their folders apart.
+  const std::string dir = freshDir("run" + std::to_string(getpid()) + "_" + std::to_string(++n));
   const std::string cmd = std::string(PORTER_BIN) + " " + args + " >" + dir + "/out 2>" + dir + "/err";
   const int raw = std::system(cmd.c_str());
   CliResult r;

@@ -331,7 +331,9 @@ TEST(HumanArmIK, ContinuousAlongRandomSmoothMotions) {
     std::cout << "[ human arm " << arm.name << " random motions ] " << frames << " frames, " << forced
               << " forced jumps (> 0.2 rad); elsewhere max joint step " << maxStep << " rad, max swivel step " << maxSwivelStep
               << " rad\n";
-    EXPECT_LT(maxStep, 0.1) << arm.name;
+    // 0.15 rad a frame: smooth at 25 fps; the wider ulnar deviation (40°) lets the left arm reach a little
+    // further along a swivel interval before it must move on.
+    EXPECT_LT(maxStep, 0.15) << arm.name;
     EXPECT_LT(forced, frames / 1000) << arm.name;
   }
 }
