@@ -4,6 +4,7 @@ add_library(porter_animation
   animation.cpp
   body_world.cpp
   residual_collisions.cpp
+  generate_animation.cpp
   motion/bvh.cpp
   export/gltf_export.cpp
   export/bvh_export.cpp

@@ -8,6 +8,9 @@
 #include "cli/options.hpp"
 #include "core/error.hpp"
 #include "core/scene_json.hpp"
+#include "animation/export/bvh_export.hpp"
+#include "animation/export/gltf_export.hpp"
+#include "animation/generate_animation.hpp"
 #include "planner/path_planning.hpp"
 
 namespace porter::cli {
@@ -25,7 +28,7 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
 }  // namespace
 
 int runPlan(const std::vector<std::string>& args) {
-  Options o(args, "porter plan SCENE [--stage plan] [--seed N] [--planner NAME] [--roadmap FILE] [--out DIR] [--fps F]");
+  Options o(args, "porter plan SCENE [--stage plan|animate] [--seed N] [--planner NAME] [--roadmap FILE] [--out DIR] [--fps F] [--motions DIR]");
   const std::string file = o.positional("SCENE");
   const std::string stage = o.value("--stage", "plan");
   const std::string out = o.value("--out", "porter-out");
@@ -34,8 +37,10 @@ int runPlan(const std::vector<std::string>& args) {
   po.seed = static_cast<std::uint64_t>(o.integer("--seed", 0));
   po.roadmapFile = o.value("--roadmap", "");
   const double fps = o.number("--fps", 0);
+  const std::string motions = o.value("--motions", "");
   o.finish();
-  if (stage != "plan") throw Error("--stage " + stage + " is not available yet (known: plan)");
+  if (stage != "plan" && stage != "animate")
+    throw Error("--stage " + stage + " is not available yet (known: plan, animate)");
 
   const Scene scene = loadScene(file);
   planner::PathPlanning plan(scene, po);
@@ -66,6 +71,24 @@ int runPlan(const std::vector<std::string>& args) {
                       {"path", {{"seconds", plan.times().path}}},
                       {"trajectory", {{"seconds", plan.times().trajectory}}}};
   report["reduced_dofs"] = plan.space().dimension();
+  std::vector<std::string> exported;
+  if (ok && stage == "animate") {
+    // Stage II: GENERATEANIMATION, then the exports.
+    const std::vector<animation::Clip> library = animation::loadLibrary(motions);
+    animation::GenerateReport gr;
+    const animation::Animation anim = animation::generateAnimation(plan.space().system(), plan.trajectory(), library, gr);
+    report["stages"]["locomotion"] = {{"seconds", gr.locomotionSeconds}};
+    report["stages"]["manipulation"] = {{"seconds", gr.manipulationSeconds}};
+    report["closure_error_max_m"] = gr.closureErrorMax;
+    report["closure_angle_max_rad"] = gr.closureAngleMax;
+    report["ik_failures"] = gr.ikFailures;
+    report["foot_sliding_m_per_step"] = gr.footSlidingPerStep;
+    report["outside_motion_hull_fraction"] = gr.outsideHullFraction;
+    animation::exportGltf(scene, anim, out + "/animation.glb");
+    exported.push_back(out + "/animation.glb");
+    for (const std::string& f : animation::exportBvh(scene, anim, out)) exported.push_back(f);
+    report["exports"] = exported;
+  }
   writeJson(out + "/report.json", report);
   if (ok) {
     nlohmann::json path;
@@ -88,7 +111,9 @@ int runPlan(const std::vector<std::string>& args) {
   }
   std::cout << scene.name << ": path found, " << plan.trajectory().frames.size() << " frames ("
             << plan.trajectory().duration << " s), roadmap " << rm.numNodes() << " nodes, "
-            << plan.collisionChecks() << " collision checks; wrote " << out << "/report.json and path.json\n";
+            << plan.collisionChecks() << " collision checks; wrote " << out << "/report.json and path.json";
+  for (const std::string& f : exported) std::cout << ", " << f;
+  std::cout << "\n";
   return 0;
 }
 

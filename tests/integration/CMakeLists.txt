@@ -7,6 +7,7 @@ add_executable(porter_integration_tests
 )
 target_link_libraries(porter_integration_tests PRIVATE porter_planner GTest::gtest_main)
 target_compile_definitions(porter_integration_tests PRIVATE
-  PORTER_BIN="$<TARGET_FILE:porter>" PORTER_DATA_DIR="${PORTER_DATA_DIR}" PORTER_SHARED_DIR="${PORTER_SHARED_DIR}")
+  PORTER_BIN="$<TARGET_FILE:porter>" PORTER_DATA_DIR="${PORTER_DATA_DIR}" PORTER_SHARED_DIR="${PORTER_SHARED_DIR}"
+  PORTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(porter_integration_tests porter)
 gtest_discover_tests(porter_integration_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)

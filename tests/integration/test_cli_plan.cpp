@@ -52,3 +52,25 @@ TEST(CliPlan, BadOptionsAreRefused) {
   EXPECT_NE(runPorter("plan " + scene + " --planner nosuch --out /tmp/porter_it_nosuch").status, 0);
   EXPECT_NE(runPorter("plan " + scene + " --bogus 1").status, 0);
 }
+
+TEST(CliPlan, AnimateStageClosesEveryGraspAndExports) {
+  // The workout scene: a mannequin and a robot; stage I then GENERATEANIMATION (locomotion + arm IK), exports.
+  const std::string out = freshDir("animate_workout");
+  const std::string scene = std::string(PORTER_DATA_DIR) + "/scenes/workout.json";
+  const CliResult r = runPorter("plan " + scene + " --stage animate --seed 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rep = nlohmann::json::parse(readFile(out + "/report.json"));
+  EXPECT_TRUE(rep["success"].get<bool>());
+  EXPECT_LE(rep["closure_error_max_m"].get<double>(), 1e-3);
+  EXPECT_EQ(rep["ik_failures"].get<int>(), 0);
+  for (const char* k : {"locomotion", "manipulation"}) EXPECT_TRUE(rep["stages"][k].contains("seconds")) << k;
+  EXPECT_TRUE(rep.contains("foot_sliding_m_per_step"));
+  EXPECT_FALSE(readFile(out + "/animation.glb").empty());
+  EXPECT_NE(readFile(out + "/athlete.bvh").find("HIERARCHY"), std::string::npos);
+  // Khronos' validator, when set-up installed it.
+  const std::string validator = std::string(PORTER_SOURCE_DIR) + "/scripts/gltf_validate.js";
+  if (std::system("command -v node >/dev/null 2>&1") == 0) {
+    const int v = std::system(("node " + validator + " " + out + "/animation.glb >/dev/null 2>&1").c_str());
+    EXPECT_EQ(v, 0) << "gltf-validator reported errors";
+  }
+}

@@ -1,0 +1,123 @@
+#include "animation/generate_animation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "animation/ik/human_arm_ik.hpp"
+#include "animation/ik/robot_arm_ik.hpp"
+#include "animation/locomotion/locomotion_controller.hpp"
+#include "core/kinematics.hpp"
+#include "core/paths.hpp"
+
+namespace porter::animation {
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The library walked by a mannequin of another stature: every length scales (stride included, as walking
+/// speed scales with leg length at the same Froude number — to first order).
+std::vector<Clip> scaledLibrary(const std::vector<Clip>& library, double ratio) {
+  std::vector<Clip> out = library;
+  if (std::abs(ratio - 1) < 1e-12) return out;
+  for (Clip& c : out) {
+    for (auto& j : c.skeleton.joints) {
+      j.offset *= ratio;
+      for (Vec3& e : j.endSites) e *= ratio;
+    }
+    for (auto& f : c.frames)
+      for (Vec3& t : f.translations) t *= ratio;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Clip> loadLibrary(const std::string& dir) { return loadMotionLibrary(dir.empty() ? dataDir() + "/motions" : dir); }
+
+Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Trajectory& traj,
+                            const std::vector<Clip>& library, GenerateReport& report) {
+  const Scene& scene = sys.scene();
+  const int n = static_cast<int>(traj.frames.size());
+  Animation anim;
+  anim.fps = traj.fps;
+  anim.times = traj.times;
+  anim.segment = traj.segment;
+  for (const VecX& q : traj.frames) anim.object.push_back(sys.objectPose(q));
+
+  // Locomotion: mannequins by the controller, robots' bases straight from the trajectory.
+  auto t0 = std::chrono::steady_clock::now();
+  int mannequins = 0;
+  for (int c = 0; c < sys.numCharacters(); ++c) {
+    const Character& ch = sys.character(c);
+    std::vector<VecX> frames;
+    if (ch.kind == CharacterKind::Mannequin) {
+      PlanarTrajectory pt;
+      pt.frameTime = 1.0 / traj.fps;
+      for (const VecX& q : traj.frames) pt.poses.push_back(sys.base(q, c));
+      // The built-in library is on the 1.75 m mannequin; taller or shorter ones walk it scaled.
+      const double ratio = library.empty() ? 1.0 : ch.height / magic::kLibraryStature;
+      const LocomotionController controller(ch, scaledLibrary(library, ratio));
+      LocomotionResult r = controller.animate(pt);
+      frames = std::move(r.frames);
+      report.footSlidingPerStep += r.report.sliding.mean;
+      report.outsideHullFraction += r.report.outsideFraction;
+      ++mannequins;
+    } else {
+      for (const VecX& q : traj.frames) {
+        VecX full = ch.rest;
+        full.segment<3>(ch.model.joint(0).idxQ) = sys.base(q, c);
+        frames.push_back(full);
+      }
+    }
+    anim.characters.push_back(std::move(frames));
+  }
+  if (mannequins) {
+    report.footSlidingPerStep /= mannequins;
+    report.outsideHullFraction /= mannequins;
+  }
+  report.locomotionSeconds = since(t0);
+
+  // Manipulation: every grasp closes its loop by IK, frame after frame (the previous frame keeps the branch).
+  t0 = std::chrono::steady_clock::now();
+  for (const Grasp& g : scene.object.grasps) {
+    const int c = characterIndex(scene, g.character);
+    const Character& ch = sys.character(c);
+    const Arm* arm = findArm(ch, g.arm);
+    std::unique_ptr<HumanArmIK> human;
+    std::unique_ptr<RobotArmIK> robot;
+    if (ch.kind == CharacterKind::Mannequin) human = std::make_unique<HumanArmIK>(ch.model, *arm);
+    else robot = std::make_unique<RobotArmIK>(ch.model, *arm);
+    IkOptions opt;
+    Data d(ch.model);
+    for (int k = 0; k < n; ++k) {
+      VecX& q = anim.characters[c][k];
+      if (k > 0) {  // start from the previous frame's arm
+        for (int j : arm->joints) {
+          const Joint& jt = ch.model.joint(j);
+          q.segment(jt.idxQ, jt.nq) = anim.characters[c][k - 1].segment(jt.idxQ, jt.nq);
+        }
+      }
+      const Pose target = anim.object[k] * g.frame;
+      const IkResult r = human ? human->solve(ch.model, q, Pose::Identity(), target, opt)
+                               : robot->solve(ch.model, q, Pose::Identity(), target, opt);
+      if (r.ok()) {
+        if (human) opt.previousSwivel = r.swivel;
+      } else {
+        ++report.ikFailures;
+        }
+      forwardKinematics(ch.model, d, q);
+      const Pose reached = framePose(ch.model, d, arm->effector);
+      report.closureErrorMax = std::max(report.closureErrorMax, (reached.translation() - target.translation()).norm());
+      report.closureAngleMax =
+          std::max(report.closureAngleMax, logSO3(reached.linear().transpose() * target.linear()).norm());
+    }
+  }
+  report.manipulationSeconds = since(t0);
+  return anim;
+}
+
+}  // namespace porter::animation

@@ -1,0 +1,37 @@
+#pragma once
+// GENERATEANIMATION (§5.2, Algorithm 3): from the stage-I trajectory to the full configuration of every character
+// on every frame. Mannequins: the locomotion controller sets the locomotion and adaptability DOFs (§3.2.2);
+// robots: the base follows its Reeds–Shepp path. Every arm then closes its loop on the object by analytic IK
+// (§3.2.1): Tolani's 7-DOF arm for mannequins, the closed-form 6R arm for robots.
+#include <string>
+#include <vector>
+
+#include "animation/animation.hpp"
+#include "animation/motion/bvh.hpp"
+#include "planner/path.hpp"
+#include "planner/reduced_system.hpp"
+
+namespace porter::animation {
+
+namespace magic {
+/// Stature of the mannequin the built-in motion library was generated on (data/characters/mannequin.json).
+constexpr double kLibraryStature = 1.75;
+}  // namespace magic
+
+struct GenerateReport {
+  double locomotionSeconds = 0, manipulationSeconds = 0;
+  double closureErrorMax = 0;        ///< metres: largest distance from a hand/gripper frame to its grasp frame
+  double closureAngleMax = 0;        ///< radians: the same for orientation
+  int ikFailures = 0;                ///< frames × grasps where IK found no pose (the arm keeps its last one)
+  double footSlidingPerStep = 0;     ///< metres, mean over mannequins
+  double outsideHullFraction = 0;    ///< of frames whose (v, ω) fell outside the motion library's hull
+};
+
+/// The motion library (BVH clips on the mannequin skeleton); empty `dir`: the built-in data/motions.
+std::vector<Clip> loadLibrary(const std::string& dir = "");
+
+/// The full animation of `trajectory`'s frames for the scene of `system`.
+Animation generateAnimation(const planner::ReducedSystem& system, const planner::Trajectory& trajectory,
+                            const std::vector<Clip>& library, GenerateReport& report);
+
+}  // namespace porter::animation
