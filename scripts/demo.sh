@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, then run Porter on the default scene (office): describe it,
-# plan it (stage I), and open the studio on it — or, with no display, write the outputs and say where they are.
+# plan and animate it (stages I and II), and open the studio on it — or, with no display, write the outputs and say where they are.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -9,7 +9,7 @@ bash scripts/build.sh
 scene="${1:-data/scenes/office.json}"
 out="${2:-out/$(basename "$scene" .json)}"
 ./build/cli/porter info "$scene"
-./build/cli/porter plan "$scene" --stage plan --out "$out"
+./build/cli/porter plan "$scene" --stage animate --out "$out"
 if [ -n "${DISPLAY:-}" ] && [ -x build/gui/porter-studio ]; then
   exec ./build/gui/porter-studio "$scene"
 fi
