@@ -11,13 +11,9 @@ public:
   std::string name() const override { return "prm"; }
 
   bool step() override {
-    ++stats_.iterations;
-    if (roadmap_.numNodes() >= nodeCap()) return false;
     VecX q;
-    if (!sampleValid(q)) {
-      ++stats_.consecutiveFailures;
-      return true;
-    }
+    const Draw draw = drawSample(q);
+    if (draw != Draw::Sample) return draw == Draw::Failed;
     const std::vector<int> near = nearest(q, options_.neighbours);
     const int n = roadmap_.addNode(q, NodeKind::Guard);
     bool joinedNew = near.empty();

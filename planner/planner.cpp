@@ -82,6 +82,16 @@ bool Planner::sampleValid(VecX& q, int attempts) {
   return false;
 }
 
+Planner::Draw Planner::drawSample(VecX& q) {
+  ++stats_.iterations;
+  if (roadmap_.numNodes() >= nodeCap()) return Draw::Capped;
+  if (!sampleValid(q)) {
+    ++stats_.consecutiveFailures;
+    return Draw::Failed;
+  }
+  return Draw::Sample;
+}
+
 QueryResult Planner::query(const VecX& start, const VecX& goal, const StopFn& stop) {
   QueryResult r;
   if (!space_.isValid(start)) {

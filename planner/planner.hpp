@@ -83,6 +83,9 @@ protected:
   std::vector<int> nearest(const VecX& q, int k) const;
   /// Draws samples until a valid one (bounded); false when none was found.
   bool sampleValid(VecX& q, int attempts = 1000);
+  /// The start of a roadmap planner's step: counts the iteration, stops at the node cap, draws a valid sample.
+  enum class Draw { Capped, Failed, Sample };
+  Draw drawSample(VecX& q);
 
   Space& space_;
   Rng rng_;

@@ -14,13 +14,9 @@ public:
   std::string name() const override { return "visprm"; }
 
   bool step() override {
-    ++stats_.iterations;
-    if (roadmap_.numNodes() >= nodeCap()) return false;
     VecX q;
-    if (!sampleValid(q)) {
-      ++stats_.consecutiveFailures;
-      return true;
-    }
+    const Draw draw = drawSample(q);
+    if (draw != Draw::Sample) return draw == Draw::Failed;
     // For each component, the first guard (nearest first) that sees q.
     std::vector<int> seenGuard;      // one guard per component that sees q
     std::vector<Link> seenLink;
