@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "core/scene_json.hpp"
+#include "animation/generate_animation.hpp"
 #include "planner/path_planning.hpp"
 
 namespace porter::cli {
@@ -63,12 +64,14 @@ int runBench(const std::vector<std::string>& args) {
   if (planners.empty()) planners = {"visprm"};
 
   nlohmann::json all = nlohmann::json::array();
-  std::cout << "| scene | planner | success | learn ms | query ms | trajectory ms | nodes | collision checks | µs per check |\n"
-               "|---|---|---|---|---|---|---|---|---|\n";
+  const std::vector<animation::Clip> library = animation::loadLibrary();
+  std::cout << "| scene | planner | success | frames | learn ms | I. path ms | I. trajectory ms | II. locomotion ms | "
+               "II. manipulation ms | nodes | collision checks | µs per check |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : scenes) {
     const Scene scene = loadScene(sceneFile(name));
     for (const std::string& pl : planners) {
-      Stat learn, query, traj, nodes, checks, perCheck;
+      Stat learn, query, traj, nodes, checks, perCheck, loco, manip, frames;
       int ok = 0;
       for (long r = 0; r < runs; ++r) {
         planner::PathPlanningOptions po;
@@ -77,7 +80,14 @@ int runBench(const std::vector<std::string>& args) {
         planner::PathPlanning plan(scene, po);
         plan.learn();
         const bool found = plan.computePath();
-        if (found) plan.sample();
+        if (found) {
+          plan.sample();
+          animation::GenerateReport gr;
+          animation::generateAnimation(plan.space().system(), plan.trajectory(), library, gr);
+          loco.add(gr.locomotionSeconds);
+          manip.add(gr.manipulationSeconds);
+          frames.add(static_cast<double>(plan.trajectory().frames.size()));
+        }
         ok += found;
         learn.add(plan.times().learn);
         query.add(plan.times().path);
@@ -87,11 +97,13 @@ int runBench(const std::vector<std::string>& args) {
         const double t = plan.times().learn + plan.times().path + plan.times().trajectory;
         perCheck.add(plan.collisionChecks() ? 1e6 * t / plan.collisionChecks() : 0);
       }
-      std::cout << "| " << scene.name << " | " << pl << " | " << ok << "/" << runs << " | " << ms(learn) << " | "
-                << ms(query) << " | " << ms(traj) << " | " << num(nodes) << " | " << num(checks) << " | "
+      std::cout << "| " << scene.name << " | " << pl << " | " << ok << "/" << runs << " | " << num(frames) << " | "
+                << ms(learn) << " | " << ms(query) << " | " << ms(traj) << " | " << ms(loco) << " | " << ms(manip) << " | "
+                << num(nodes) << " | " << num(checks) << " | "
                 << std::fixed << std::setprecision(2) << perCheck.median() << " |\n";
       all.push_back({{"scene", scene.name}, {"planner", pl}, {"runs", runs}, {"success", ok},
-                     {"learn_s", learn.json()}, {"query_s", query.json()}, {"trajectory_s", traj.json()},
+                     {"frames", frames.json()}, {"learn_s", learn.json()}, {"query_s", query.json()},
+                     {"trajectory_s", traj.json()}, {"locomotion_s", loco.json()}, {"manipulation_s", manip.json()},
                      {"nodes", nodes.json()}, {"collision_checks", checks.json()},
                      {"us_per_check", perCheck.json()}});
     }

@@ -15,15 +15,26 @@ double Path::length(const Space& space) const {
 
 namespace {
 
+// Length of every local path, computed once (each costs a steering call).
+std::vector<double> segmentLengths(const Space& space, const std::vector<VecX>& w) {
+  std::vector<double> l;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) l.push_back(space.pathLength(w[i], w[i + 1]));
+  return l;
+}
+
 // Locates arc length s: the segment index and the fraction along it.
-std::pair<int, double> locate(const Space& space, const std::vector<VecX>& w, double s) {
-  const int n = static_cast<int>(w.size()) - 1;
+std::pair<int, double> locate(const std::vector<double>& lengths, double s) {
+  const int n = static_cast<int>(lengths.size());
   for (int i = 0; i < n; ++i) {
-    const double li = space.pathLength(w[i], w[i + 1]);
+    const double li = lengths[i];
     if (s <= li || i == n - 1) return {i, li > 0 ? std::clamp(s / li, 0.0, 1.0) : 1.0};
     s -= li;
   }
   return {0, 0.0};
+}
+
+std::pair<int, double> locate(const Space& space, const std::vector<VecX>& w, double s) {
+  return locate(segmentLengths(space, w), s);
 }
 
 }  // namespace
@@ -102,6 +113,7 @@ Trajectory sampleTrajectory(const Space& space, const Path& path, double vMax, d
   const long n = static_cast<long>(std::floor(tr.duration * fps + 1e-9)) + 1;
   for (long k = 0; k < n; ++k) tr.times.push_back(k / fps);
   if (tr.times.back() < tr.duration - 1e-9) tr.times.push_back(tr.duration);
+  const std::vector<double> lengths = segmentLengths(space, path.waypoints);
   for (double t : tr.times) {
     const double s = trapezoidArc(t, tr.length, vMax, aMax);
     tr.arc.push_back(s);
@@ -110,7 +122,7 @@ Trajectory sampleTrajectory(const Space& space, const Path& path, double vMax, d
       tr.segment.push_back(0);
       continue;
     }
-    const auto [i, f] = locate(space, path.waypoints, s);
+    const auto [i, f] = locate(lengths, s);
     tr.frames.push_back(space.interpolate(path.waypoints[i], path.waypoints[i + 1], f));
     tr.segment.push_back(i);
   }
