@@ -141,8 +141,7 @@ bool CooperativeSpace::sampleNear(Rng& rng, const VecX& centre, double spread, d
     q[0] += spread * rng.normal();
     q[1] += spread * rng.normal();
     q[2] = std::clamp(q[2] + 0.3 * spread * rng.normal(), zMin_, zMax_);
-    const int yawIndex = sys_.horizontal() ? 3 : 5;
-    q[yawIndex] = wrapAngle(q[yawIndex] + yawSpread * rng.normal());
+    q[sys_.yawIndex()] = wrapAngle(sys_.yaw(q) + yawSpread * rng.normal());
     if (placeBases(rng, q)) return true;
   }
   return false;

@@ -1,7 +1,6 @@
 #include "planner/guide_path.hpp"
 
 #include <cmath>
-#include <functional>
 #include <queue>
 #include <unordered_map>
 
@@ -21,8 +20,6 @@ struct KeyHash {
   }
 };
 
-double yawOf(const ReducedSystem& sys, const VecX& q) { return q[sys.horizontal() ? 3 : 5]; }
-
 }  // namespace
 
 GuidePath findGuidePath(ReducedSpace& space) {
@@ -31,7 +28,7 @@ GuidePath findGuidePath(ReducedSpace& space) {
   const VecX start = toReducedVector(scene, scene.start);
   const VecX goal = toReducedVector(scene, scene.goal);
   const Pose startObject = sys.objectPose(start);
-  const double startYaw = yawOf(sys, start);
+  const double startYaw = sys.yaw(start);
 
   // The group's rigid placement: every base in the object's frame at the start.
   std::vector<Vec3> rel;
@@ -57,7 +54,7 @@ GuidePath findGuidePath(ReducedSpace& space) {
     q[0] = x;
     q[1] = y;
     q[2] = z;
-    q[sys.horizontal() ? 3 : 5] = yaw;
+    q[sys.yawIndex()] = yaw;
     const Pose obj = sys.objectPose(q);
     for (int c = 0; c < sys.numCharacters(); ++c) {
       const Vec3 w = obj * Vec3(rel[c].x(), rel[c].y(), 0);
@@ -65,33 +62,10 @@ GuidePath findGuidePath(ReducedSpace& space) {
     }
     return q;
   };
-  auto config = [&](const Key& k) {
-    return placed(start[0] + k.ix * magic::kGuideStep, start[1] + k.iy * magic::kGuideStep, z0 + k.iz * magic::kGuideLift,
-                  wrapAngle(startYaw + k.ih * magic::kGuideTurn));
-  };
-  // Where a lattice step's local path fails (a turn swings a carrier off the object's straight line), rigid
-  // midpoints make the step shorter and the local paths closer to the group's motion.
-  std::function<void(const VecX&, const VecX&, int, std::vector<VecX>&)> densify =
-      [&](const VecX& a, const VecX& b, int depth, std::vector<VecX>& out) {
-        if (depth == 0 || space.checkMotion(a, b)) {
-          out.push_back(b);
-          return;
-        }
-        const double ya = yawOf(sys, a), yb = yawOf(sys, b);
-        const VecX m = placed(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]), wrapAngle(ya + 0.5 * wrapAngle(yb - ya)));
-        if (!space.isValid(m)) {
-          out.push_back(b);
-          return;
-        }
-        densify(a, m, depth - 1, out);
-        densify(m, b, depth - 1, out);
-      };
-  // Continuous positions snapped to the lattice: a step moves by kGuideStep along the walking direction,
-  // rounded to the nearest cell, which keeps the lattice small and the moves roughly forward.
   const Vec3 goalPos = goal.head<3>();
-  const double goalYaw = yawOf(sys, goal);
+  const double goalYaw = sys.yaw(goal);
   auto heuristic = [&](const VecX& q) {
-    return (q.head<3>() - goalPos).norm() + 0.3 * std::abs(wrapAngle(yawOf(sys, q) - goalYaw));
+    return (q.head<3>() - goalPos).norm() + 0.3 * std::abs(wrapAngle(sys.yaw(q) - goalYaw));
   };
 
   // Hybrid A*: states are continuous; the lattice key only merges states that fall in one cell. A turn rotates
@@ -103,11 +77,11 @@ GuidePath findGuidePath(ReducedSpace& space) {
   auto keyOf = [&](const VecX& q) {
     return Key{static_cast<int>(std::lround((q[0] - start[0]) / magic::kGuideStep)),
                static_cast<int>(std::lround((q[1] - start[1]) / magic::kGuideStep)),
-               ((static_cast<int>(std::lround(wrapAngle(yawOf(sys, q) - startYaw) / magic::kGuideTurn)) % nh) + nh) % nh,
+               ((static_cast<int>(std::lround(wrapAngle(sys.yaw(q) - startYaw) / magic::kGuideTurn)) % nh) + nh) % nh,
                static_cast<int>(std::lround((q[2] - z0) / magic::kGuideLift))};
   };
   auto move = [&](const VecX& q, int dh, int dz, int dir) {
-    const double yaw = yawOf(sys, q);
+    const double yaw = sys.yaw(q);
     const double dpsi = dh * magic::kGuideTurn;
     Vec2 pivot, forward;
     if (lead >= 0) {
@@ -153,15 +127,14 @@ GuidePath findGuidePath(ReducedSpace& space) {
     const VecX q = state[k];
     if (f > g + heuristic(q) + 1e-9) continue;  // stale entry
     ++out.expansions;
-    if ((q.head<3>() - goalPos).norm() < 0.5 && std::abs(wrapAngle(yawOf(sys, q) - goalYaw)) < 0.5) {
+    if ((q.head<3>() - goalPos).norm() < 0.5 && std::abs(wrapAngle(sys.yaw(q) - goalYaw)) < 0.5) {
       std::vector<VecX> rev;
       for (Key c = k;; c = parent[c]) {
         rev.push_back(state[c]);
         if (c == k0) break;
       }
-      std::vector<VecX> coarse(rev.rbegin(), rev.rend());
-      out.configurations.push_back(coarse.front());
-      for (std::size_t i = 0; i + 1 < coarse.size(); ++i) densify(coarse[i], coarse[i + 1], 3, out.configurations);
+      // Every step was checked as a local path when it was expanded.
+      out.configurations.assign(rev.rbegin(), rev.rend());
       out.found = true;
       return out;
     }

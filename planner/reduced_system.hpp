@@ -50,6 +50,9 @@ public:
   const VecX& upper() const { return upper_; }
   bool withinBounds(const VecX& q) const;
 
+  /// Index of the object's yaw in a reduced vector, and its value.
+  int yawIndex() const { return horizontal() ? 3 : 5; }
+  double yaw(const VecX& q) const { return q[yawIndex()]; }
   Pose objectPose(const VecX& q) const;
   ObjectConfig objectConfig(const VecX& q) const;
   /// (x, y, theta) of character c.

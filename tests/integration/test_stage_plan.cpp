@@ -26,8 +26,9 @@ void planSeeds(const std::string& name, int seeds, int mustSucceed) {
     int bad = 0;
     for (const VecX& q : t.frames) bad += !plan.space().isValid(q);
     EXPECT_EQ(bad, 0) << name << " seed " << seed << ": invalid frames";
-    if (scene.object.keepHorizontal)  // horizontal objects have no roll or pitch coordinates at all
+    if (scene.object.keepHorizontal) {  // horizontal objects have no roll or pitch coordinates at all
       EXPECT_EQ(t.frames.front().size(), 4 + 3 * static_cast<long>(scene.characters.size()));
+    }
   }
   EXPECT_GE(ok, mustSucceed) << name;
 }
