@@ -1,0 +1,85 @@
+#pragma once
+// GLOBAL PLANNING (Algorithm 3, §5.4): learn, COMPUTEPATH → SAMPLING → GENERATEANIMATION → residual collisions →
+// TUNING; when tuning fails, remove the roadmap edge of the local path where it failed and search again, up to
+// ntry times. Every stage is its own call, so the studio can run, inspect and rerun one; run() chains them all.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "animation/animation.hpp"
+#include "animation/body_world.hpp"
+#include "animation/generate_animation.hpp"
+#include "animation/residual_collisions.hpp"
+#include "animation/tuning.hpp"
+#include "planner/path_planning.hpp"
+
+namespace porter::animation {
+
+struct PipelineOptions {
+  planner::PathPlanningOptions planning;
+  double fps = 0;            ///< 0: the scene's frame rate
+  std::string motions;       ///< motion library folder; empty: the built-in one
+  int ntry = 5;              ///< replanning attempts after a tuning failure (Algorithm 3)
+  TuningOptions tuning;
+};
+
+/// Seconds per stage (the rows of the paper's Tables II–V, plus learning).
+struct PipelineTimes {
+  double learn = 0, path = 0, trajectory = 0, locomotion = 0, manipulation = 0, residual = 0, total = 0;
+};
+
+enum class PipelineStage { None, Learned, Planned, Animated, Tuned };
+
+class Pipeline {
+public:
+  /// scene: with assets loaded; kept by reference.
+  Pipeline(const Scene& scene, PipelineOptions options);
+  ~Pipeline();
+
+  /// Learns the roadmap (or loads it). progress in [0, 1].
+  void learn(const planner::StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
+  /// COMPUTEPATH and SAMPLING. False with reason() when there is no path.
+  bool plan(const planner::StopFn& stop = nullptr);
+  /// GENERATEANIMATION on the current trajectory.
+  bool animate();
+  /// Finds the residual collisions of the animation, then TUNING. False with reason() when a block stays.
+  bool tune();
+  /// Failure recovery: removes the roadmap edge under the frame where tuning failed. False when there is none.
+  bool removeFailedEdge();
+  /// Every stage, with replanning after tuning failures (Algorithm 3). False with reason() on failure.
+  bool run(const planner::StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
+
+  PipelineStage stage() const { return stage_; }
+  const std::string& reason() const { return reason_; }
+  int retries() const { return retries_; }
+  const PipelineTimes& times() const { return times_; }
+
+  planner::PathPlanning& planning() { return *planning_; }
+  const planner::PathPlanning& planning() const { return *planning_; }
+  const Animation& animation() const { return animation_; }          ///< after tune(): the tuned animation
+  const Animation& untunedAnimation() const { return untuned_; }     ///< as GENERATEANIMATION made it
+  const GenerateReport& generateReport() const { return generate_; }
+  const ResidualReport& residualBefore() const { return before_; }
+  const ResidualReport& residualAfter() const { return after_; }
+  const TuningReport& tuningReport() const { return tuning_; }
+  BodyWorld& bodyWorld() { return *world_; }
+  const Scene& scene() const { return scene_; }
+  const PipelineOptions& options() const { return options_; }
+
+private:
+  const Scene& scene_;
+  PipelineOptions options_;
+  std::unique_ptr<planner::PathPlanning> planning_;
+  std::unique_ptr<BodyWorld> world_;
+  std::vector<Clip> library_;
+  Animation animation_, untuned_;
+  GenerateReport generate_;
+  ResidualReport before_, after_;
+  TuningReport tuning_;
+  PipelineTimes times_;
+  PipelineStage stage_ = PipelineStage::None;
+  std::string reason_;
+  int retries_ = 0;
+};
+
+}  // namespace porter::animation

@@ -1,0 +1,33 @@
+#pragma once
+// TUNING (§5.3, Algorithm 3): removes the residual collisions that stage II left, block by block. Adaptability
+// chains (spine, head) by a random collision-free chain configuration and warping towards it; grasp chains by the
+// Random Loop Generator (§3.1.3), the object active and the arms passive, IK closing every loop. Locomotion
+// collisions are not tuned: the pipeline removes the roadmap edge and plans again (§5.4).
+#include <cstdint>
+#include <string>
+
+#include "animation/residual_collisions.hpp"
+
+namespace porter::animation {
+
+struct TuningOptions {
+  int attemptsPerBlock = 60;    ///< random chain configurations tried for one block before it fails
+  double maxJointSpeed = 3.0;   ///< rad/s: bound on how fast a tuned joint leaves and regains its posture
+};
+
+struct TuningReport {
+  bool success = true;
+  int tunedFrames = 0;          ///< frames whose configuration tuning changed
+  int blocksTuned = 0, blocksFailed = 0;
+  int failedFrame = -1;         ///< a frame of the first block that could not be tuned (failure recovery uses it)
+  std::string reason;           ///< why tuning failed, for the report
+  double seconds = 0;
+  std::uint64_t collisionChecks = 0;
+};
+
+/// Tunes `anim` in place so that the collisions of `before` (found on `anim` by findResidualCollisions) are gone.
+/// Every random choice flows from `seed`. world: the scene's body world (its placement is left changed).
+TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualReport& before, std::uint64_t seed,
+                           const TuningOptions& options = {});
+
+}  // namespace porter::animation
