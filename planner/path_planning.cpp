@@ -31,6 +31,7 @@ PathPlanning::PathPlanning(const Scene& scene, PathPlanningOptions options)
   seed_ = options_.seed ? options_.seed : scene.parameters.seed;
   plannerName_ = options_.planner.empty() ? scene.parameters.planner : options_.planner;
   space_ = std::make_unique<ReducedSpace>(scene);
+  space_->setFilter(options_.configurationFilter);
   planner_ = makePlanner(plannerName_, *space_, seed_, options_.plannerOptions);
   // The smoothing stream is split from the seed so that learning and smoothing don't disturb each other.
   smoothRng_ = Rng(seed_ ^ 0x5DEECE66Dull);
@@ -40,7 +41,8 @@ std::string PathPlanning::fingerprint() const {
   nlohmann::json j = sceneToJson(scene_);
   j.erase("parameters");  // the planner's seed or frame rate don't change what the roadmap means
   const std::size_t h = std::hash<std::string>{}(j.dump());
-  return scene_.name + "/" + plannerName_ + "/dofs" + std::to_string(space_->dimension()) + "/" + std::to_string(h);
+  return scene_.name + "/" + plannerName_ + "/dofs" + std::to_string(space_->dimension()) + "/" + std::to_string(h) +
+         (space_->hasFilter() ? "/filtered" : "");  // a roadmap learned without the filter may hold refused nodes
 }
 
 void PathPlanning::learn(const StopFn& stop, const std::function<void(double)>& progress) {

@@ -18,6 +18,8 @@ struct PathPlanningOptions {
   std::string roadmapFile;      ///< load from here when it exists and fits, save there after learning
   int shortcutIterations = 60;
   PlannerOptions plannerOptions = defaultPlannerOptions();
+  /// Extra validity test of every configuration (ReducedSpace::setFilter); empty: none.
+  ConfigurationFilter configurationFilter;
   static PlannerOptions defaultPlannerOptions();
 };
 

@@ -43,9 +43,18 @@ bool ReducedSpace::collisionFree(const VecX& q) {
   return true;
 }
 
+bool ReducedSpace::passesFilter(const VecX& q) {
+  if (!filter_) return true;
+  ++filterChecks_;
+  if (filter_(q)) return true;
+  ++filterRejections_;
+  return false;
+}
+
 bool ReducedSpace::isValid(const VecX& q) {
   if (!sys_.withinBounds(q)) return false;
   if (!coop_.satisfied(q)) return false;  // cheap geometry before any collision query
+  if (!passesFilter(q)) return false;
   return collisionFree(q);
 }
 
@@ -55,6 +64,7 @@ std::string ReducedSpace::whyInvalid(const VecX& q) {
   const auto why = checkConfiguration(scene_, fromReducedVector(scene_, q), *world_);
   if (!why.empty()) return why.front();
   if (!coop_.satisfied(q)) return "outside the reachable cooperative space (heading or link extension)";
+  if (filter_ && !filter_(q)) return "refused by the configuration filter (a grasp out of its arm's reach)";
   return "";
 }
 
@@ -82,7 +92,7 @@ bool ReducedSpace::checkMotion(const VecX& a, const VecX& b) {
     for (int i = stride; i < n; i += stride) {
       if ((i / stride) % 2 == 0 && stride * 2 <= n) continue;  // already checked at a coarser level
       const VecX q = path.eval(static_cast<double>(i) / n);
-      if (!sys_.withinBounds(q) || !coop_.satisfied(q) || !collisionFree(q)) return false;
+      if (!sys_.withinBounds(q) || !coop_.satisfied(q) || !passesFilter(q) || !collisionFree(q)) return false;
     }
   return true;
 }

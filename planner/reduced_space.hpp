@@ -3,6 +3,7 @@
 // collision of the object's real shape and every locomotion bound (against the environment, against each other
 // and the object) plus the cooperative constraints, local paths by the composite steering method checked at the
 // scene's resolution. Every collision query is counted.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -19,6 +20,11 @@ constexpr double kGuideShare = 0.5;
 constexpr double kGuideSpread = 0.15;
 constexpr double kGuideYawSpread = 0.15;
 }  // namespace magic
+
+/// An extra validity test of a reduced configuration, applied after the cooperative constraints and before any
+/// collision query, at every configuration isValid and checkMotion look at. Stage II installs one that asks its
+/// arm IK whether every grasp closes (animation/grasp_feasibility.hpp); the planner itself knows nothing of it.
+using ConfigurationFilter = std::function<bool(const VecX& reducedConfig)>;
 
 class ReducedSpace final : public Space {
 public:
@@ -41,6 +47,12 @@ public:
   /// Configurations that samples are drawn around (half of them): a guide path through the narrow passages.
   void setGuide(std::vector<VecX> guide) { guide_ = std::move(guide); }
   const std::vector<VecX>& guide() const { return guide_; }
+  /// Installs (or, empty, removes) the extra validity test.
+  void setFilter(ConfigurationFilter filter) { filter_ = std::move(filter); }
+  bool hasFilter() const { return static_cast<bool>(filter_); }
+  /// Configurations the filter was asked about, and how many it refused.
+  std::uint64_t filterChecks() const { return filterChecks_; }
+  std::uint64_t filterRejections() const { return filterRejections_; }
   /// Why q is invalid, in words (empty when valid); for reports and the studio.
   std::string whyInvalid(const VecX& q);
   /// Number of configurations a local path of this length is checked at.
@@ -48,6 +60,7 @@ public:
 
 private:
   bool collisionFree(const VecX& q);
+  bool passesFilter(const VecX& q);
   const CompositePath& cached(const VecX& a, const VecX& b) const;
 
   const Scene& scene_;
@@ -56,6 +69,8 @@ private:
   std::unique_ptr<CollisionWorld> world_;
   mutable std::optional<CompositePath> cache_;
   std::vector<VecX> guide_;
+  ConfigurationFilter filter_;
+  std::uint64_t filterChecks_ = 0, filterRejections_ = 0;
 };
 
 }  // namespace porter::planner
