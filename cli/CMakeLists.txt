@@ -3,9 +3,10 @@ add_executable(porter
   info_command.cpp
   plan_command.cpp
   bench_command.cpp
+  plugins_command.cpp
   options.cpp
 )
-target_link_libraries(porter PRIVATE porter_animation)
+target_link_libraries(porter PRIVATE porter_animation porter_plugins)
 target_compile_definitions(porter PRIVATE PORTER_VERSION="${PROJECT_VERSION}")
 
 # Regenerates data/scenes/*.json from core/scene_builder.

@@ -8,5 +8,6 @@ namespace porter::cli {
 int runInfo(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+int runPlugins(const std::vector<std::string>& args);
 
 }  // namespace porter::cli

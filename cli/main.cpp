@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "plugins/host/plugin_loader.hpp"
 
 namespace {
 
@@ -18,6 +19,7 @@ void usage(std::ostream& out) {
          "  plan SCENE [options]    plan the scene: --stage plan, --seed N, --planner NAME, --roadmap FILE,\n"
          "                          --out DIR, --fps F; writes DIR/report.json and DIR/path.json\n"
          "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --json FILE\n"
+         "  plugins [--json]        the plugins loaded (planners, character formats) and from where\n"
          "  version                 print the version\n"
          "  help                    this text\n";
 }
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
       std::cout << "porter " << PORTER_VERSION << "\n";
       return 0;
     }
+    porter::plugins::loadPlugins();  // plugin planners and character formats for every command; never fatal
+    if (cmd == "plugins") return porter::cli::runPlugins(args);
     if (cmd == "info") return porter::cli::runInfo(args);
     if (cmd == "plan") return porter::cli::runPlan(args);
     if (cmd == "bench") return porter::cli::runBench(args);

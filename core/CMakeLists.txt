@@ -13,6 +13,7 @@ add_library(porter_core
   model.cpp
   kinematics.cpp
   character.cpp
+  character_loader.cpp
   shape_json.cpp
   scene.cpp
   scene_json.cpp

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/character_loader.hpp"
 #include "core/error.hpp"
 #include "core/json_reader.hpp"
 #include "core/paths.hpp"
@@ -29,6 +30,7 @@ Pose scaled(Pose p, double s) {
 }  // namespace
 
 Character loadCharacter(const std::string& path, double height) {
+  if (const CharacterLoader* reader = findCharacterLoader(path)) return (*reader)(path, height);  // plugin formats
   const nlohmann::json doc = JsonNode::parseFile(path);
   const JsonNode root(doc, path);
   root.requireObject();

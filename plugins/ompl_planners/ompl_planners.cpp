@@ -1,0 +1,142 @@
+// Plugin "ompl_planners": OMPL's geometric planners as Porter planners ("ompl:RRTConnect", ...). Each plans the
+// Space it is given through Porter's sampler, validity checker and steering (ompl_space.hpp), so a benchmark
+// compares them with Porter's own planners on the same collision checks.
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "plugins/host/plugin_api.hpp"
+#include "plugins/ompl_planners/ompl_space.hpp"
+
+namespace porter::plugins::ompl_planners {
+
+namespace og = ompl::geometric;
+
+namespace magic {
+/// A query gives up after this many collision checks per allowed query iteration (PlannerOptions::
+/// maxQueryIterations): OMPL's planners have no iteration count of their own, and checks are what costs.
+constexpr std::uint64_t kChecksPerQueryIteration = 200;
+/// A goal is reached within this distance of the Space's metric (OMPL's goal threshold).
+constexpr double kGoalThreshold = 1e-9;
+}  // namespace magic
+
+using Allocator = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+class OmplPlanner final : public planner::Planner {
+public:
+  OmplPlanner(planner::Space& space, std::uint64_t seed, const planner::PlannerOptions& options, std::string kind,
+              Allocator alloc)
+      : Planner(space, seed, options), kind_(std::move(kind)), alloc_(std::move(alloc)) {}
+
+  std::string name() const override { return "ompl:" + kind_; }
+  /// OMPL's planners learn inside solve(); there is no separate learning phase.
+  bool step() override { return false; }
+  double progress() const override { return 1.0; }
+
+  planner::QueryResult query(const VecX& start, const VecX& goal, const planner::StopFn& stop) override {
+    planner::QueryResult r;
+    for (const auto& [q, what] : {std::pair<const VecX*, const char*>{&start, "start"}, {&goal, "goal"}}) {
+      if (!space_.isValid(*q)) {
+        r.reason = std::string("the ") + what + " configuration is not valid (collision or constraint)";
+        return r;
+      }
+    }
+    const ob::SpaceInformationPtr si = makeSpaceInformation(space_, rng_);
+    const auto& adapter = static_cast<const SpaceAdapter&>(*si->getStateSpace());
+    ob::ScopedState<> s(si), g(si);
+    adapter.fromVec(start, s.get());
+    adapter.fromVec(goal, g.get());
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s, g, magic::kGoalThreshold);
+    ob::PlannerPtr p = alloc_(si);
+    // The same step and neighbour counts as Porter's planners, where the OMPL planner has the parameter.
+    if (p->params().hasParam("range")) p->params().setParam("range", std::to_string(options_.rrtStep));
+    if (p->params().hasParam("max_nearest_neighbors"))
+      p->params().setParam("max_nearest_neighbors", std::to_string(options_.neighbours));
+    p->setProblemDefinition(pdef);
+    p->setup();
+    const std::uint64_t c0 = space_.collisionChecks();
+    const std::uint64_t budget = magic::kChecksPerQueryIteration * std::max(1, options_.maxQueryIterations);
+    bool outOfBudget = false;
+    const ob::PlannerTerminationCondition ptc([&] {
+      if (space_.collisionChecks() - c0 > budget) outOfBudget = true;
+      return outOfBudget || (stop && stop());
+    });
+    const ob::PlannerStatus status = p->solve(ptc);
+    stats_.collisionChecks = space_.collisionChecks();
+    ob::PlannerData data(si);
+    p->getPlannerData(data);
+    stats_.iterations = data.numVertices();
+    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
+      if (stop && stop()) r.reason = "stopped before start and goal were connected";
+      else if (outOfBudget)
+        r.reason = name() + " found no connection within " + std::to_string(budget) + " collision checks";
+      else r.reason = name() + ": " + status.asString();
+      return r;
+    }
+    const auto& path = static_cast<const og::PathGeometric&>(*pdef->getSolutionPath());
+    // The path, as a chain of roadmap nodes (what failure recovery removes edges of).
+    roadmap_ = planner::Roadmap();
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+      VecX q = adapter.toVec(path.getState(i));
+      if (i == 0) q = start;  // exactly the query's ends, not their copies within the goal threshold
+      if (i + 1 == path.getStateCount()) q = goal;
+      const int n = roadmap_.addNode(q, i == 0 || i + 1 == path.getStateCount() ? planner::NodeKind::Query
+                                                                                  : planner::NodeKind::Guard);
+      if (n > 0) {
+        const VecX& a = roadmap_.node(n - 1).q;
+        // Undirected planners (PRM) may have checked an edge the other way only: such a path is not a path.
+        if (!space_.symmetric() && !space_.checkMotion(a, q)) {
+          r.reason = name() + " returned a local path that is only valid backwards (a forward-only walker)";
+          stats_.collisionChecks = space_.collisionChecks();
+          return r;
+        }
+        roadmap_.addEdge(n - 1, n, space_.pathLength(a, q), !space_.symmetric());
+      }
+      r.waypoints.push_back(q);
+      r.nodes.push_back(n);
+    }
+    stats_.collisionChecks = space_.collisionChecks();
+    r.success = true;
+    return r;
+  }
+
+private:
+  std::string kind_;
+  Allocator alloc_;
+};
+
+template <class P>
+Allocator allocator() {
+  return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
+}
+
+void init(PluginHost& host) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress lines would mix with Porter's output
+  ompl::RNG::setSeed(1);  // OMPL's own choices (not the samples) repeat from run to run
+  const std::vector<std::pair<std::string, Allocator>> planners = {
+      {"RRTConnect", allocator<og::RRTConnect>()}, {"PRM", allocator<og::PRM>()},
+      {"LazyPRM", allocator<og::LazyPRM>()},       {"LBKPIECE1", allocator<og::LBKPIECE1>()},
+      {"KPIECE1", allocator<og::KPIECE1>()},       {"BiEST", allocator<og::BiEST>()},
+      {"SPARS", allocator<og::SPARS>()},
+  };
+  for (const auto& [kind, alloc] : planners) {
+    host.registerPlanner("ompl:" + kind, [kind = kind, alloc = alloc](planner::Space& s, std::uint64_t seed,
+                                                                       const planner::PlannerOptions& o) {
+      return std::make_unique<OmplPlanner>(s, seed, o, kind, alloc);
+    });
+  }
+}
+
+}  // namespace porter::plugins::ompl_planners
+
+PORTER_PLUGIN("ompl_planners", porter::plugins::ompl_planners::init)

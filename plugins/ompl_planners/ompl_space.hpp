@@ -1,0 +1,62 @@
+#pragma once
+// Porter's planning Space seen by OMPL: a state space whose metric, interpolation (the steering method's local
+// path) and sampler are the Space's, a validity checker and a motion validator that call the Space (so every
+// collision check is counted where Porter's own planners count theirs). OMPL's states are only converted here.
+#include <memory>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "planner/space.hpp"
+
+namespace porter::plugins::ompl_planners {
+
+namespace ob = ompl::base;
+
+namespace magic {
+/// Samples drawn to size the space for OMPL (its extent, the bounds of its projection), before planning.
+constexpr int kSizingSamples = 64;
+/// KPIECE's grid: this many cells across the sampled extent of each projected coordinate.
+constexpr double kCellsPerExtent = 20;
+/// Checks along a local path when OMPL asks for the last valid configuration of an invalid one.
+constexpr int kLastValidSteps = 32;
+}  // namespace magic
+
+/// The Space as an OMPL state space of plain doubles (a RealVectorStateSpace for storage only: bounds are not
+/// enforced, the Space's validity covers them).
+class SpaceAdapter final : public ob::RealVectorStateSpace {
+public:
+  /// space, rng: borrowed; rng drives the sampler (so a planner's seed fixes its samples).
+  SpaceAdapter(planner::Space& space, Rng& rng);
+
+  planner::Space& space() const { return space_; }
+  Rng& rng() const { return rng_; }
+  VecX toVec(const ob::State* s) const;
+  void fromVec(const VecX& q, ob::State* s) const;
+
+  double distance(const ob::State* a, const ob::State* b) const override;
+  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override;
+  double getMaximumExtent() const override { return extent_; }
+  bool satisfiesBounds(const ob::State*) const override { return true; }
+  void enforceBounds(ob::State*) const override {}
+  ob::StateSamplerPtr allocDefaultStateSampler() const override;
+  void registerProjections() override;
+  /// OMPL's checks assume a symmetric space with Euclidean interpolation; the Space's steering is neither.
+  void sanityChecks() const override {}
+  void sanityChecks(double, double, unsigned int) const override {}
+
+private:
+  planner::Space& space_;
+  Rng& rng_;
+  double extent_ = 1;
+  VecX lowSample_, highSample_;
+};
+
+/// Builds the space information (state space, validity checker, motion validator) of a Space.
+ob::SpaceInformationPtr makeSpaceInformation(planner::Space& space, Rng& rng);
+
+}  // namespace porter::plugins::ompl_planners

@@ -1,0 +1,23 @@
+# Plugin tests: broken plugins (another API version, a failing init, no entry points) in a fixture directory of
+# their own, so that `porter` only sees them when a test points PORTER_PLUGIN_PATH there.
+set(PORTER_TEST_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+porter_add_plugin(test_wrong_version_plugin wrong_version_plugin.cpp OUTPUT_DIR "${PORTER_TEST_PLUGIN_DIR}")
+porter_add_plugin(test_failing_plugin failing_plugin.cpp OUTPUT_DIR "${PORTER_TEST_PLUGIN_DIR}")
+target_link_libraries(test_failing_plugin PRIVATE porter_planner)
+target_include_directories(test_wrong_version_plugin PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_wrong_version_plugin PRIVATE porter_planner)
+porter_add_plugin(test_not_a_plugin not_a_plugin.cpp OUTPUT_DIR "${PORTER_TEST_PLUGIN_DIR}")
+
+add_executable(porter_unit_plugins
+  test_plugin_loader.cpp
+  test_ompl_planners.cpp
+)
+target_link_libraries(porter_unit_plugins PRIVATE porter_plugins GTest::gtest_main)
+target_compile_definitions(porter_unit_plugins PRIVATE PORTER_TEST_PLUGIN_DIR="${PORTER_TEST_PLUGIN_DIR}"
+  PORTER_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins" PORTER_DATA_DIR="${PORTER_DATA_DIR}"
+  PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_HAVE_OMPL=$<TARGET_EXISTS:ompl_planners>)
+add_dependencies(porter_unit_plugins test_wrong_version_plugin test_failing_plugin test_not_a_plugin)
+if(TARGET ompl_planners)
+  add_dependencies(porter_unit_plugins ompl_planners)
+endif()
+gtest_discover_tests(porter_unit_plugins DISCOVERY_MODE PRE_TEST)
