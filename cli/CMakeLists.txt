@@ -1,12 +1,22 @@
+# `porter verify`'s GLB reader and independent intersection checker; a library so that the unit tests link it.
+add_library(porter_verify STATIC
+  gltf_reader.cpp
+  mesh_penetration.cpp
+  gltf_verify.cpp
+)
+target_link_libraries(porter_verify PUBLIC porter_core)
+
 add_executable(porter
   main.cpp
   info_command.cpp
   plan_command.cpp
   bench_command.cpp
   plugins_command.cpp
+  import_ompl_command.cpp
+  verify_command.cpp
   options.cpp
 )
-target_link_libraries(porter PRIVATE porter_animation porter_plugins)
+target_link_libraries(porter PRIVATE porter_animation porter_plugins porter_verify)
 target_compile_definitions(porter PRIVATE PORTER_VERSION="${PROJECT_VERSION}")
 
 # Regenerates data/scenes/*.json from core/scene_builder.

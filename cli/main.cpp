@@ -19,7 +19,11 @@ void usage(std::ostream& out) {
          "  plan SCENE [options]    plan the scene: --stage plan, --seed N, --planner NAME, --roadmap FILE,\n"
          "                          --out DIR, --fps F; writes DIR/report.json and DIR/path.json\n"
          "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --json FILE\n"
+         "  verify FILE.glb         check an exported animation frame by frame (intersections, grasp closure):\n"
+         "                          --tolerance M (0.001), --json FILE; exit 5 when not clean\n"
          "  plugins [--json]        the plugins loaded (planners, character formats) and from where\n"
+         "  import-ompl PROBLEM.cfg --out SCENE.json\n"
+         "                          an OMPL.app rigid-body problem as a scene (robot mesh as the object)\n"
          "  version                 print the version\n"
          "  help                    this text\n";
 }
@@ -41,9 +45,11 @@ int main(int argc, char** argv) {
     }
     porter::plugins::loadPlugins();  // plugin planners and character formats for every command; never fatal
     if (cmd == "plugins") return porter::cli::runPlugins(args);
+    if (cmd == "import-ompl") return porter::cli::runImportOmpl(args);
     if (cmd == "info") return porter::cli::runInfo(args);
     if (cmd == "plan") return porter::cli::runPlan(args);
     if (cmd == "bench") return porter::cli::runBench(args);
+    if (cmd == "verify") return porter::cli::runVerify(args);
     std::cerr << "porter: unknown command '" << cmd << "'\n\n";
     usage(std::cerr);
     return 2;

@@ -438,6 +438,25 @@ std::vector<std::uint8_t> encodeGlb(const Scene& scene, const Animation& anim, c
                                 [&] { return b.material("collision object", collisionObject, 0.0, 1.0); });
       t.nodes.push_back(b.node("collision/object", cmesh, t.poses.front()));
       collisionRoots.push_back(t.nodes.back());
+      // For checkers that read only the file (porter verify): which body holds each grasp, and the grasp frame in
+      // that body and in the object (glTF axes), so that closure can be measured and the hand left out against
+      // the object.
+      Json grasps = Json::array();
+      for (const Grasp& g : scene.object.grasps) {
+        const int c = characterIndex(scene, g.character);
+        const Arm* arm = c >= 0 ? findArm(*scene.characters[c].character, g.arm) : nullptr;
+        if (!arm) continue;
+        const Model& m = scene.characters[c].character->model;
+        const Frame& effector = m.frames()[arm->effector];
+        const GltfPose inBody = toGltf(effector.placement), inObject = toGltf(g.frame);
+        grasps.push_back(Json{{"character", g.character},
+                              {"arm", g.arm},
+                              {"node", "collision/" + g.character + "/" + m.body(effector.body).name},
+                              {"in_body", {{"translation", vec(inBody.t)}, {"rotation", quat(inBody.q)}}},
+                              {"in_object", {{"translation", vec(inObject.t)}, {"rotation", quat(inObject.q)}}}});
+      }
+      b.doc["nodes"][t.nodes.back()]["extras"] =
+          Json{{"porter", {{"keep_horizontal", scene.object.keepHorizontal}, {"grasps", std::move(grasps)}}}};
     }
     tracks.push_back(std::move(t));
   }

@@ -1,0 +1,148 @@
+// porter verify FILE.glb [--tolerance M] [--json FILE]: an independent check of an exported animation, from the
+// file alone (cli/gltf_verify.hpp says what is checked). Exit status 0 when clean, 5 when anything intersects
+// deeper than the tolerance, a grasp does not close or the object tilts.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/gltf_reader.hpp"
+#include "cli/gltf_verify.hpp"
+#include "cli/options.hpp"
+#include "core/error.hpp"
+
+namespace porter::cli {
+namespace {
+
+constexpr int kExitIntersecting = 5;
+constexpr std::size_t kLinesShown = 50;   // human lines per kind of finding
+constexpr std::size_t kJsonListed = 1000;  // findings listed in the JSON (the counts are always complete)
+
+std::string mm(double metres) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f mm", metres * 1e3);
+  return b;
+}
+
+}  // namespace
+
+int runVerify(const std::vector<std::string>& args) {
+  Options o(args, "porter verify FILE.glb [--tolerance METRES] [--json FILE]");
+  VerifyOptions opt;
+  opt.tolerance = o.number("--tolerance", opt.tolerance);
+  const std::string jsonPath = o.value("--json", "");
+  const std::string file = o.positional("the GLB file");
+  o.finish();
+  if (!(opt.tolerance >= 0) || !std::isfinite(opt.tolerance))
+    throw Error("--tolerance must be a non-negative number of metres");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const GltfDocument doc = readGlbFile(file);
+  const VerifyReport rep = verifyGltf(doc, opt);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::size_t shown = 0;
+  for (const Intersection& i : rep.intersections) {
+    if (shown++ == kLinesShown) {
+      std::cout << "... and " << rep.intersections.size() - kLinesShown << " more intersections\n";
+      break;
+    }
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f", i.time);
+    std::cout << "frame " << i.frame << " (t " << t << " s): " << i.a << " x " << i.b << " intersect by " << mm(i.depth)
+              << " at (" << i.point.x() << ", " << i.point.y() << ", " << i.point.z() << ")\n";
+  }
+  shown = 0;
+  for (const ClosureError& c : rep.closureErrors) {
+    if (shown++ == kLinesShown) {
+      std::cout << "... and " << rep.closureErrors.size() - kLinesShown << " more open grasps\n";
+      break;
+    }
+    std::cout << "frame " << c.frame << ": grasp of " << c.node << " open by " << mm(c.distance) << "\n";
+  }
+
+  std::cout << "verify " << file << ": " << rep.frames << " frames, " << rep.environmentNodes << " environment items ("
+            << rep.environmentTriangles << " triangles), " << rep.bodyNodes << " bodies of " << rep.characters
+            << " characters" << (rep.object ? ", the object" : "") << "; " << rep.pairTests << " pair tests; "
+            << "grasping bodies from " << rep.graspSource << ": " << rep.graspBodies.size() << "\n";
+  if (rep.openParts > 0) {
+    std::cout << "warning: " << rep.openParts << " mesh parts are not watertight; they are checked only against "
+              << "closed ones:";
+    for (const std::string& n : rep.openNodes) std::cout << " " << n;
+    std::cout << "\n";
+  }
+  std::cout << "  intersections over " << mm(opt.tolerance) << ": "
+            << (rep.intersections.empty() ? std::string("none")
+                                          : std::to_string(rep.intersections.size()) + " in " +
+                                                std::to_string(rep.intersectingFrames) + " frames, deepest " +
+                                                mm(rep.maxDepth))
+            << "\n";
+  if (rep.closureChecked)
+    std::cout << "  grasp closure: max " << mm(rep.maxClosureDistance) << ", "
+              << rep.maxClosureAngle * 180 / kPi << " deg" << (rep.closureErrors.empty() ? "" : "  (OVER TOLERANCE)")
+              << "\n";
+  else
+    std::cout << "  grasp closure: not checked (no grasp frames in the file)\n";
+  if (rep.horizontalChecked)
+    std::cout << "  object kept horizontal: max tilt " << rep.maxTilt * 180 / kPi << " deg"
+              << (rep.tiltedFrames ? ", " + std::to_string(rep.tiltedFrames) + " frames over tolerance" : "") << "\n";
+  std::cout << (rep.clean() ? "clean" : "NOT CLEAN") << " (" << seconds << " s)\n";
+
+  if (!jsonPath.empty()) {
+    nlohmann::json j;
+    j["file"] = file;
+    j["tolerance_m"] = opt.tolerance;
+    j["clean"] = rep.clean();
+    j["seconds"] = seconds;
+    j["frames"] = rep.frames;
+    j["duration_s"] = rep.duration;
+    j["nodes"] = {{"environment", rep.environmentNodes},
+                  {"bodies", rep.bodyNodes},
+                  {"characters", rep.characters},
+                  {"object", rep.object}};
+    j["environment_triangles"] = rep.environmentTriangles;
+    j["open_parts"] = rep.openParts;
+    j["open_nodes"] = rep.openNodes;
+    j["pair_tests"] = rep.pairTests;
+    j["excluded"] = {{"grasp_source", rep.graspSource},
+                     {"grasp_bodies", rep.graspBodies},
+                     {"same_character", "not checked here: self-collision is Porter's residual-collision pass"}};
+    int env = 0, bodies = 0, object = 0;
+    auto& list = j["intersections"]["list"] = nlohmann::json::array();
+    for (const Intersection& i : rep.intersections) {
+      const bool e = i.a.rfind("environment/", 0) == 0;
+      const bool o = i.a == "collision/object" || i.b == "collision/object";
+      (e ? env : o ? object : bodies)++;
+      if (list.size() < kJsonListed)
+        list.push_back({{"frame", i.frame},
+                        {"time_s", i.time},
+                        {"a", i.a},
+                        {"b", i.b},
+                        {"depth_m", i.depth},
+                        {"point", {i.point.x(), i.point.y(), i.point.z()}}});
+    }
+    j["intersections"]["count"] = rep.intersections.size();
+    j["intersections"]["frames"] = rep.intersectingFrames;
+    j["intersections"]["max_depth_m"] = rep.maxDepth;
+    j["intersections"]["environment"] = env;
+    j["intersections"]["between_characters"] = bodies;
+    j["intersections"]["with_object"] = object;
+    j["closure"] = {{"checked", rep.closureChecked},
+                    {"max_m", rep.maxClosureDistance},
+                    {"max_angle_rad", rep.maxClosureAngle},
+                    {"frames_over_tolerance", rep.closureErrors.size()}};
+    j["horizontal"] = {{"checked", rep.horizontalChecked},
+                       {"max_tilt_rad", rep.maxTilt},
+                       {"frames_over_tolerance", rep.tiltedFrames}};
+    std::ofstream out(jsonPath);
+    if (!out) throw Error(jsonPath, "", "cannot open the JSON report for writing");
+    out << j.dump(2) << "\n";
+    if (!out) throw Error(jsonPath, "", "cannot write the JSON report");
+  }
+  return rep.clean() ? 0 : kExitIntersecting;
+}
+
+}  // namespace porter::cli
