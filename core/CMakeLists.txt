@@ -19,6 +19,7 @@ add_library(porter_core
   scene_json.cpp
   scene_check.cpp
   scene_builder.cpp
+  ompl_problem.cpp
 )
 target_include_directories(porter_core PUBLIC ${PROJECT_SOURCE_DIR} ${BULLET_INCLUDE_DIRS})
 target_link_libraries(porter_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json

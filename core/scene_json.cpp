@@ -229,7 +229,10 @@ Scene readScene(const json& doc, const std::string& file) {
   }
 
   const JsonNode cs = root["characters"];
-  if (cs.size() == 0) cs.fail("a non-empty array of characters");
+  cs.requireArray();
+  // No characters: the object moves alone (an imported OMPL.app rigid-body problem); only without grasps.
+  if (cs.size() == 0 && root["object"].has("grasps") && root["object"]["grasps"].size() > 0)
+    cs.fail("a non-empty array of characters (the object has grasps)");
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const JsonNode cn = cs[i];
     cn.requireObject();

@@ -11,6 +11,7 @@ porter_add_plugin(test_not_a_plugin not_a_plugin.cpp OUTPUT_DIR "${PORTER_TEST_P
 add_executable(porter_unit_plugins
   test_plugin_loader.cpp
   test_ompl_planners.cpp
+  test_ompl_import_planning.cpp
 )
 target_link_libraries(porter_unit_plugins PRIVATE porter_plugins GTest::gtest_main)
 target_compile_definitions(porter_unit_plugins PRIVATE PORTER_TEST_PLUGIN_DIR="${PORTER_TEST_PLUGIN_DIR}"
