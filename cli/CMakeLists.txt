@@ -13,7 +13,6 @@ add_executable(porter
   bench_command.cpp
   plugins_command.cpp
   import_ompl_command.cpp
-  import_ompl_command.cpp
   verify_command.cpp
   options.cpp
 )

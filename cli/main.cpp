@@ -24,8 +24,6 @@ void usage(std::ostream& out) {
          "  plugins [--json]        the plugins loaded (planners, character formats) and from where\n"
          "  import-ompl PROBLEM.cfg --out SCENE.json\n"
          "                          an OMPL.app rigid-body problem as a scene (robot mesh as the object)\n"
-         "  import-ompl PROBLEM.cfg --out SCENE.json\n"
-         "                          an OMPL.app rigid-body problem as a scene (robot mesh as the object)\n"
          "  version                 print the version\n"
          "  help                    this text\n";
 }
@@ -47,7 +45,6 @@ int main(int argc, char** argv) {
     }
     porter::plugins::loadPlugins();  // plugin planners and character formats for every command; never fatal
     if (cmd == "plugins") return porter::cli::runPlugins(args);
-    if (cmd == "import-ompl") return porter::cli::runImportOmpl(args);
     if (cmd == "import-ompl") return porter::cli::runImportOmpl(args);
     if (cmd == "info") return porter::cli::runInfo(args);
     if (cmd == "plan") return porter::cli::runPlan(args);
