@@ -337,8 +337,11 @@ void sampleInto(const SolidPart& a, const Pose& aToB, const SolidPart& b, const 
   std::vector<double> depthAt(p.size(), tolerance);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!shrunk.contains(p[i])) continue;
-    depthAt[i] = b.contains(p[i]) ? b.tree.distance(p[i], kInf) : 0;
-    raise(depthAt[i], p[i]);
+    // The distance bounds the depth either way; the costlier parity test only when it could raise the floor.
+    depthAt[i] = b.tree.distance(p[i], kInf);
+    if (depthAt[i] <= floor) continue;
+    if (b.contains(p[i])) raise(depthAt[i], p[i]);
+    else depthAt[i] = 0;
   }
 
   std::vector<double> hits;

@@ -1,0 +1,60 @@
+// porter verify on what porter plan exports: it reads the real animation.glb, checks every frame, agrees with the
+// plan's own closure figure, and its exit status says whether the file is clean. Broken input is refused.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+TEST(CliVerify, ChecksEveryFrameOfTheWorkoutAnimation) {
+  const std::string out = freshDir("verify_workout");
+  const std::string scene = std::string(PORTER_DATA_DIR) + "/scenes/workout.json";
+  const CliResult plan = runPorter("plan " + scene + " --stage animate --seed 2 --out " + out);
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  const auto rep = nlohmann::json::parse(readFile(out + "/report.json"));
+
+  const CliResult r = runPorter("verify " + out + "/animation.glb --json " + out + "/verify.json");
+  ASSERT_TRUE(r.status == 0 || r.status == 5) << r.status << ": " << r.err;
+  const auto v = nlohmann::json::parse(readFile(out + "/verify.json"));
+  EXPECT_EQ(r.status == 0, v["clean"].get<bool>()) << "exit 0 exactly when clean, 5 otherwise";
+  EXPECT_EQ(v["frames"], rep["frames"]) << "every frame of the animation";
+  EXPECT_EQ(v["nodes"]["characters"], 2);
+  EXPECT_EQ(v["nodes"]["environment"], 40) << "every environment item of the workout scene";
+  EXPECT_TRUE(v["nodes"]["object"].get<bool>());
+  EXPECT_GT(v["pair_tests"].get<long>(), 0);
+  EXPECT_EQ(v["excluded"]["grasp_source"], "extras") << "the exporter names the grasping bodies";
+  EXPECT_EQ(v["excluded"]["grasp_bodies"].size(), 3u) << "two hands and a gripper";
+  // Closure measured from the file agrees with the plan's own figure.
+  ASSERT_TRUE(v["closure"]["checked"].get<bool>());
+  EXPECT_NEAR(v["closure"]["max_m"].get<double>(), rep["closure_error_max_m"].get<double>(), 1e-5);
+  EXPECT_LE(v["closure"]["max_m"].get<double>(), 1e-3);
+  const auto& i = v["intersections"];
+  EXPECT_EQ(i["count"].get<int>(), i["environment"].get<int>() + i["between_characters"].get<int>() +
+                                       i["with_object"].get<int>());
+  EXPECT_EQ(v["clean"].get<bool>(), i["count"] == 0 && v["closure"]["frames_over_tolerance"] == 0);
+  EXPECT_NE(r.out.find(v["clean"].get<bool>() ? "clean" : "NOT CLEAN"), std::string::npos) << r.out;
+}
+
+TEST(CliVerify, BrokenInputIsRefused) {
+  const std::string dir = freshDir("verify_bad");
+  const CliResult missing = runPorter("verify " + dir + "/nosuch.glb");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("nosuch.glb"), std::string::npos) << missing.err;
+
+  const std::string scene = std::string(PORTER_DATA_DIR) + "/scenes/workout.json";
+  const CliResult notGlb = runPorter("verify " + scene);
+  EXPECT_EQ(notGlb.status, 1);
+  EXPECT_NE(notGlb.err.find("magic"), std::string::npos) << notGlb.err;
+
+  ASSERT_EQ(runPorter("plan " + scene + " --stage animate --seed 2 --out " + dir).status, 0);
+  const std::string glb = readFile(dir + "/animation.glb");
+  std::ofstream(dir + "/cut.glb", std::ios::binary).write(glb.data(), std::streamsize(glb.size() / 2));
+  const CliResult cut = runPorter("verify " + dir + "/cut.glb");
+  EXPECT_EQ(cut.status, 1);
+  EXPECT_NE(cut.err.find("truncated"), std::string::npos) << cut.err;
+
+  EXPECT_NE(runPorter("verify " + dir + "/animation.glb --tolerance x").status, 0);
+  EXPECT_NE(runPorter("verify " + dir + "/animation.glb --tolerance -1").status, 0);
+  EXPECT_NE(runPorter("verify").status, 0);
+}

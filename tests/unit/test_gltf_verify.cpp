@@ -1,0 +1,300 @@
+// `porter verify`'s checker on small scenes built in code and exported with encodeGlb: a box through a wall is
+// found at exactly the frames where it overlaps, with the right depth; touching within the tolerance is clean;
+// containment and edge-across-edge crossings are found; grasping hands are left out against the object, bodies of
+// one character are not paired, closure and the object's tilt are measured from the file's extras.
+#include "cli/gltf_verify.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "animation/export/gltf_export.hpp"
+#include "cli/mesh_penetration.hpp"
+#include "core/character.hpp"
+#include "core/error.hpp"
+#include "core/kinematics.hpp"
+
+using namespace porter;
+using namespace porter::cli;
+using animation::Animation;
+
+namespace {
+
+void addBox(Scene& s, const std::string& name, const Vec3& half, const Pose& pose) {
+  EnvironmentItem e;
+  e.name = name;
+  e.pose = pose;
+  e.shapes.push_back(Primitive::box(half));
+  e.mesh = std::make_shared<const TriangleMesh>(primitiveMesh(e.shapes.front()));
+  s.environment.push_back(std::move(e));
+}
+
+void setObject(Scene& s, const Vec3& half) {
+  s.object.name = "box";
+  s.object.shapes = {Primitive::box(half)};
+  s.object.collisionShapes = primitiveShapes(s.object.shapes.front());
+  auto m = std::make_shared<TriangleMesh>();
+  for (const Shape& sh : s.object.collisionShapes) m->append(*sh.mesh, sh.offset);
+  s.object.mesh = m;
+}
+
+/// An animation of the object only (a scene without characters), one frame per pose at 25 fps.
+Animation objectAnimation(const std::vector<Pose>& poses) {
+  Animation a;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    a.times.push_back(k / a.fps);
+    a.object.push_back(poses[k]);
+    a.segment.push_back(0);
+  }
+  return a;
+}
+
+VerifyReport verify(const Scene& s, const Animation& a, double tolerance = 1e-3) {
+  VerifyOptions opt;
+  opt.tolerance = tolerance;
+  return verifyGltf(parseGlb(animation::encodeGlb(s, a)), opt);
+}
+
+std::set<int> framesOf(const VerifyReport& r) {
+  std::set<int> f;
+  for (const Intersection& i : r.intersections) f.insert(i.frame);
+  return f;
+}
+
+/// A wall 10 cm thick across x = 0 (y in [-1, 1], z in [0, 2]) and a 40 cm cube object at height 1.
+Scene wallScene() {
+  Scene s;
+  s.name = "wall";
+  addBox(s, "wall", Vec3(0.05, 1, 1), makePose(Vec3(0, 0, 1)));
+  setObject(s, Vec3(0.2, 0.2, 0.2));
+  return s;
+}
+
+}  // namespace
+
+TEST(GltfVerify, BoxThroughAWallIsFoundAtTheFramesItOverlaps) {
+  const Scene s = wallScene();
+  std::vector<Pose> poses;
+  for (int k = 0; k <= 20; ++k) poses.push_back(makePose(Vec3(-1 + 0.1 * k, 0, 1)));
+  const VerifyReport r = verify(s, objectAnimation(poses));
+  EXPECT_EQ(r.frames, 21);
+  EXPECT_EQ(r.environmentNodes, 1);
+  EXPECT_TRUE(r.object);
+  EXPECT_EQ(r.openParts, 0) << "tessellated boxes are watertight";
+  // Overlap while |x| < 0.05 + 0.2: x = -0.2 ... 0.2, frames 8 to 12.
+  EXPECT_EQ(framesOf(r), (std::set<int>{8, 9, 10, 11, 12}));
+  EXPECT_EQ(r.intersectingFrames, 5);
+  EXPECT_FALSE(r.clean());
+  for (const Intersection& i : r.intersections) {
+    EXPECT_EQ(i.a, "environment/wall");
+    EXPECT_EQ(i.b, "collision/object");
+    // A lower bound of the true depth (0.05 at frames 8 and 12, up to 0.25 at frame 10), at least the wall's
+    // half-thickness at which the object's edges run through it.
+    EXPECT_GE(i.depth, 0.05 - 1e-5) << i.frame;
+    EXPECT_LE(i.depth, 0.25 + 1e-5) << i.frame;
+    EXPECT_NEAR(i.point.z(), 1, 0.21) << "Porter axes: the contact is at the object's height";
+  }
+  // At frames 8 and 12 the object's face is 5 cm into the wall: its corners are exactly that deep.
+  for (const Intersection& i : r.intersections)
+    if (i.frame == 8 || i.frame == 12) EXPECT_NEAR(i.depth, 0.05, 1e-5);
+}
+
+TEST(GltfVerify, SeparatedAndTouchingWithinToleranceAreClean) {
+  const Scene s = wallScene();
+  // The object's face at x = -0.05 - gap: 1 cm clear, just touching, and 0.5 mm in (under the 1 mm tolerance).
+  const std::vector<Pose> poses{makePose(Vec3(-0.26, 0, 1)), makePose(Vec3(-0.25, 0, 1)),
+                                makePose(Vec3(-0.2495, 0, 1)), makePose(Vec3(-0.25, 1.3, 1))};
+  const VerifyReport r = verify(s, objectAnimation(poses));
+  EXPECT_TRUE(r.intersections.empty()) << r.intersections.front().frame << " " << r.intersections.front().depth;
+  EXPECT_TRUE(r.clean());
+  EXPECT_GT(r.pairTests, 0) << "the boxes overlapped and were tested";
+}
+
+TEST(GltfVerify, DepthJustOverTheToleranceIsMeasured) {
+  const Scene s = wallScene();
+  // 2 mm in, face first; then a corner 3 mm in with the object turned 45 degrees about z.
+  const double corner = 0.2 * std::sqrt(2.0);
+  const std::vector<Pose> poses{makePose(Vec3(-0.248, 0, 1)), makePose(Vec3(-0.05 - corner + 0.003, 0, 1), 0, 0, kPi / 4)};
+  const VerifyReport r = verify(s, objectAnimation(poses));
+  ASSERT_EQ(r.intersections.size(), 2u);
+  EXPECT_NEAR(r.intersections[0].depth, 0.002, 2e-5);
+  EXPECT_NEAR(r.intersections[1].depth, 0.003, 2e-5);
+  EXPECT_NEAR(r.maxDepth, 0.003, 2e-5);
+  // With a 5 mm tolerance both pass.
+  EXPECT_TRUE(verify(s, objectAnimation(poses), 5e-3).clean());
+}
+
+TEST(GltfVerify, ContainmentAndEdgeAcrossEdgeAreFound) {
+  // A big block holding the whole object: no surfaces cross, the object's corners are inside.
+  Scene s;
+  s.name = "block";
+  addBox(s, "block", Vec3(1, 1, 1), makePose(Vec3(0, 0, 1)));
+  setObject(s, Vec3(0.1, 0.1, 0.1));
+  VerifyReport r = verify(s, objectAnimation({makePose(Vec3(0.5, 0, 1))}));
+  ASSERT_EQ(r.intersections.size(), 1u);
+  // The deepest corner (x = 0.4) is 0.6 from the nearest block face: the exact depth here.
+  EXPECT_NEAR(r.intersections[0].depth, 0.6, 1e-5);
+
+  // Two bars crossing like a plus sign, 2 cm into each other: no vertex of either is inside the other; the bar's
+  // edges run through the object over 10 cm, 2 cm below its bottom face.
+  Scene x;
+  x.name = "cross";
+  addBox(x, "bar", Vec3(0.5, 0.05, 0.05), makePose(Vec3(0, 0, 1)));
+  setObject(x, Vec3(0.05, 0.5, 0.05));
+  r = verify(x, objectAnimation({makePose(Vec3(0, 0, 1.08)), makePose(Vec3(0, 0, 1.1005))}));
+  ASSERT_EQ(r.intersections.size(), 1u);
+  EXPECT_EQ(r.intersections[0].frame, 0);
+  EXPECT_NEAR(r.intersections[0].depth, 0.02, 1e-4);
+}
+
+TEST(GltfVerify, PenetrationIsSymmetricAndIgnoresFarSolids) {
+  // Directly on the mesh layer: a unit cube and a small cube pushed 1 cm into its top face.
+  const TriangleMesh big = primitiveMesh(Primitive::box(Vec3(0.5, 0.5, 0.5)));
+  const TriangleMesh small = primitiveMesh(Primitive::box(Vec3(0.1, 0.1, 0.1)));
+  const Solid a(big.vertices, big.triangles), b(small.vertices, small.triangles);
+  ASSERT_EQ(a.parts().size(), 1u);
+  EXPECT_TRUE(a.parts()[0]->closed);
+  const Pose pa = Pose::Identity(), pb = makePose(Vec3(0.2, 0.1, 0.59));
+  const Penetration ab = penetration(a, pa, b, pb, 1e-3), ba = penetration(b, pb, a, pa, 1e-3);
+  EXPECT_NEAR(ab.depth, 0.01, 1e-9);
+  EXPECT_NEAR(ba.depth, 0.01, 1e-9);
+  // Tied deepest samples: the small cube's bottom corners (z 0.49) and the big top face's diagonal (z 0.5).
+  EXPECT_GE(ab.point.z(), 0.49 - 1e-9);
+  EXPECT_LE(ab.point.z(), 0.5 + 1e-9);
+  EXPECT_EQ(penetration(a, pa, b, makePose(Vec3(3, 0, 0)), 1e-3).depth, 0);
+}
+
+// ------------------------------------------------------------------------------------------------------------
+namespace {
+
+/// A mannequin at rest at the origin, and the world pose of each of its bodies.
+struct Posed {
+  Scene scene;
+  std::vector<Pose> bodies;
+  const Model& model() const { return scene.characters.front().character->model; }
+};
+
+Posed mannequinScene() {
+  Posed p;
+  p.scene.name = "people";
+  auto ch = std::make_shared<const Character>(loadBuiltinCharacter("mannequin"));
+  p.scene.characters.push_back({"alice", "mannequin", 0, ch});
+  Data d(ch->model);
+  forwardKinematics(ch->model, d, ch->rest);
+  p.bodies = d.bodyPoses;
+  setObject(p.scene, Vec3(0.1, 0.1, 0.1));
+  return p;
+}
+
+Animation restAnimation(const Scene& s, const std::vector<Pose>& object) {
+  Animation a = objectAnimation(object);
+  for (const CharacterInstance& c : s.characters) a.characters.emplace_back(object.size(), c.character->rest);
+  return a;
+}
+
+int bodyIndex(const Model& m, const std::string& name) {
+  for (int b = 0; b < m.numBodies(); ++b)
+    if (m.body(b).name == name) return b;
+  return -1;
+}
+
+}  // namespace
+
+TEST(GltfVerify, BodyInTheEnvironmentIsNamedAndOneCharactersBodiesAreNotPaired) {
+  Posed p = mannequinScene();
+  const int head = bodyIndex(p.model(), "head");
+  ASSERT_GE(head, 0);
+  // A shelf through the head; the object far away.
+  addBox(p.scene, "shelf", Vec3(0.3, 0.3, 0.02), Pose(Eigen::Translation3d(p.bodies[head].translation())));
+  const VerifyReport r = verify(p.scene, restAnimation(p.scene, {makePose(Vec3(5, 5, 1))}));
+  EXPECT_EQ(r.characters, 1);
+  EXPECT_EQ(r.bodyNodes, p.model().numBodies());
+  ASSERT_FALSE(r.intersections.empty());
+  bool headFound = false;
+  for (const Intersection& i : r.intersections) {
+    EXPECT_EQ(i.a, "environment/shelf") << "adjacent bodies overlap by design and are not paired";
+    headFound |= i.b == "collision/alice/head";
+  }
+  EXPECT_TRUE(headFound);
+}
+
+TEST(GltfVerify, BodiesOfDifferentCharactersArePaired) {
+  Posed p = mannequinScene();
+  p.scene.characters.push_back({"bob", "mannequin", 0, p.scene.characters.front().character});
+  Animation a = restAnimation(p.scene, {makePose(Vec3(5, 5, 1)), makePose(Vec3(5, 5, 1))});
+  a.characters[1][1][0] += 2;  // bob steps 2 m away at frame 1 (the root's x)
+  const VerifyReport r = verify(p.scene, a);
+  EXPECT_EQ(r.characters, 2);
+  EXPECT_EQ(framesOf(r), std::set<int>{0});
+  for (const Intersection& i : r.intersections) {
+    EXPECT_EQ(i.a.rfind("collision/alice/", 0), 0u) << i.a;
+    EXPECT_EQ(i.b.rfind("collision/bob/", 0), 0u) << i.b;
+  }
+}
+
+TEST(GltfVerify, GraspingHandIsLeftOutAndClosureIsMeasured) {
+  Posed p = mannequinScene();
+  const Character& ch = *p.scene.characters.front().character;
+  const Arm* arm = findArm(ch, "right");
+  ASSERT_NE(arm, nullptr);
+  const int hand = ch.model.frames()[arm->effector].body;
+  Data d(ch.model);
+  forwardKinematics(ch.model, d, ch.rest);
+  const Pose grip = framePose(ch.model, d, arm->effector);
+  // The object centred on the grip, so that it overlaps the hand; the grasp frame is the object's centre.
+  Grasp g;
+  g.character = "alice";
+  g.arm = "right";
+  p.scene.object.grasps = {g};
+  const std::string handNode = "collision/alice/" + ch.model.body(hand).name;
+  const Animation held = restAnimation(p.scene, {grip, grip * makePose(Vec3(0.006, 0, 0))});
+
+  VerifyReport r = verify(p.scene, held);
+  EXPECT_EQ(r.graspSource, "extras");
+  EXPECT_EQ(r.graspBodies, std::vector<std::string>{handNode});
+  for (const Intersection& i : r.intersections) EXPECT_NE(i.b, handNode) << "frame " << i.frame;
+  ASSERT_TRUE(r.closureChecked);
+  // Frame 0 closes exactly (float32 keys); frame 1 is 6 mm open.
+  ASSERT_EQ(r.closureErrors.size(), 1u);
+  EXPECT_EQ(r.closureErrors[0].frame, 1);
+  EXPECT_NEAR(r.closureErrors[0].distance, 0.006, 1e-5);
+  EXPECT_NEAR(r.maxClosureDistance, 0.006, 1e-5);
+  EXPECT_FALSE(r.clean());
+
+  // Without the grasp, the hand inside the object is reported.
+  p.scene.object.grasps.clear();
+  r = verify(p.scene, held);
+  EXPECT_TRUE(r.graspBodies.empty());
+  EXPECT_FALSE(r.closureChecked);
+  bool handFound = false;
+  for (const Intersection& i : r.intersections) handFound |= i.a == "collision/object" && i.b == handNode;
+  EXPECT_TRUE(handFound);
+}
+
+TEST(GltfVerify, WithoutExtrasHandsAreRecognisedByName) {
+  Posed p = mannequinScene();
+  std::vector<std::uint8_t> glb = animation::encodeGlb(p.scene, restAnimation(p.scene, {makePose(Vec3(5, 5, 1))}));
+  GltfDocument d = parseGlb(glb);
+  for (GltfNode& n : d.nodes) n.extras = nullptr;
+  const VerifyReport r = verifyGltf(d);
+  EXPECT_EQ(r.graspSource, "names");
+  EXPECT_EQ(r.graspBodies, (std::vector<std::string>{"collision/alice/l_hand", "collision/alice/r_hand"}));
+}
+
+TEST(GltfVerify, TiltOfAHorizontalObjectIsMeasured) {
+  Scene s = wallScene();
+  s.object.keepHorizontal = true;
+  const VerifyReport r = verify(s, objectAnimation({makePose(Vec3(-2, 0, 1)), makePose(Vec3(-2, 0, 1), 0.1, 0, 1)}));
+  ASSERT_TRUE(r.horizontalChecked);
+  EXPECT_EQ(r.tiltedFrames, 1);
+  EXPECT_NEAR(r.maxTilt, 0.1, 1e-5);
+  EXPECT_FALSE(r.clean());
+}
+
+TEST(GltfVerify, FilesWithoutACollisionSceneAreRefused) {
+  const Scene s = wallScene();
+  animation::GltfOptions opt;
+  opt.collision = false;
+  const GltfDocument d = parseGlb(animation::encodeGlb(s, objectAnimation({Pose::Identity()}), opt), "v.glb");
+  EXPECT_THROW(verifyGltf(d), Error);
+}
