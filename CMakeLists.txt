@@ -34,6 +34,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Bullet MODULE REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Qhull REQUIRED)
+find_package(EXPAT REQUIRED)  # URDF (core/urdf.cpp)
 
 # Where the program finds data/ (characters, scenes, motions) when run from the build tree.
 set(PORTER_DATA_DIR "${PROJECT_SOURCE_DIR}/data")

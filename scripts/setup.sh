@@ -6,6 +6,7 @@ PACKAGES=(
   libeigen3-dev libbullet-dev libassimp-dev nlohmann-json3-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # plugins/ompl_planners
+  libexpat1-dev  # URDF reader
   qt6-base-dev libqt6opengl6-dev libopenscenegraph-dev libgl-dev libegl-dev
   xvfb xauth fonts-dejavu-core
   nodejs $(command -v npm >/dev/null || echo npm)  # NodeSource's nodejs bundles npm and conflicts with Debian's

@@ -10,6 +10,7 @@ add_executable(porter_unit_core
   test_mesh_loader.cpp
   test_collision_world.cpp
   test_ompl_problem.cpp
+  test_urdf.cpp
 )
 target_link_libraries(porter_unit_core PRIVATE porter_core GTest::gtest_main)
 target_compile_definitions(porter_unit_core PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
