@@ -24,6 +24,10 @@ constexpr double kStandingTravel = 0.05, kStandingTurn = 0.1;
 constexpr double kDefaultCycle = 1.2;
 // Fixed-point iterations that make a cycle's length agree with the frequency of its own mean velocity.
 constexpr int kCycleIterations = 3;
+// A heel or toe may sink this far (m) below its rest-pose height before the root is lifted.
+constexpr double kGroundTolerance = 0.002;
+// Frames over which a root lift rises and falls (each side).
+constexpr int kGroundLiftWindow = 3;
 // Largest table row (root height, pelvis quaternion, joint channels) the allocation-free blend supports.
 constexpr int kMaxRow = 128;
 // A clip's joint offsets may differ from the mannequin's rest skeleton by this much (m): BVH rounding.
@@ -474,9 +478,52 @@ LocomotionResult LocomotionController::animate(const PlanarTrajectory& traj) con
     out.phase[size_t(k)] = phase;
     pose(fb, phase, traj.poses[size_t(k)], out.frames[size_t(k)]);
   }
+  if (opt_.keepFeetAboveGround) liftAboveGround(c_->model, c_->rest, out.frames);
   if (opt_.measureSliding && c_->model.frameIndex("l_heel") >= 0)
     out.report.sliding = measureFootSliding(c_->model, out.frames, dt, opt_.contactHeight, opt_.contactSpeed);
   return out;
+}
+
+void liftAboveGround(const Model& model, const VecX& rest, std::vector<VecX>& frames) {
+  std::vector<int> feet;
+  for (const char* f : {"l_heel", "l_toe", "r_heel", "r_toe"})
+    if (model.frameIndex(f) >= 0) feet.push_back(model.frameIndex(f));
+  if (feet.empty() || frames.empty()) return;
+  Data data(model);
+  auto lowest = [&](const VecX& q) {
+    forwardKinematics(model, data, q);
+    double z = 1e300;
+    for (int f : feet) z = std::min(z, framePose(model, data, f).translation().z());
+    return z;
+  };
+  const double ground = lowest(rest) - magic::kGroundTolerance;
+  const int n = static_cast<int>(frames.size());
+  std::vector<double> deficit(static_cast<size_t>(n), 0.0);
+  bool any = false;
+  for (int k = 0; k < n; ++k) {
+    deficit[size_t(k)] = std::max(0.0, ground - lowest(frames[size_t(k)]));
+    any = any || deficit[size_t(k)] > 0;
+  }
+  if (!any) return;
+  // A running maximum over +-2w, then a mean over +-w: never below a frame's own deficit, and without steps.
+  const int w = magic::kGroundLiftWindow;
+  std::vector<double> peak(static_cast<size_t>(n)), lift(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    double m = 0;
+    for (int j = std::max(0, k - 2 * w); j <= std::min(n - 1, k + 2 * w); ++j) m = std::max(m, deficit[size_t(j)]);
+    peak[size_t(k)] = m;
+  }
+  for (int k = 0; k < n; ++k) {
+    double sum = 0;
+    int cnt = 0;
+    for (int j = k - w; j <= k + w; ++j) {
+      sum += peak[size_t(std::clamp(j, 0, n - 1))];
+      ++cnt;
+    }
+    lift[size_t(k)] = sum / cnt;
+  }
+  const int z = model.joint(0).idxQ + 2;
+  for (int k = 0; k < n; ++k) frames[size_t(k)][z] += lift[size_t(k)];
 }
 
 FootSliding measureFootSliding(const Model& model, const std::vector<VecX>& frames, double frameTime,

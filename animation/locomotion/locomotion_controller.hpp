@@ -36,6 +36,9 @@ struct LocomotionOptions {
   double contactHeight = 0.02, contactSpeed = 0.3;
   /// Compute the foot-sliding report (one forward kinematics per frame).
   bool measureSliding = true;
+  /// Lift the root, smoothly, on frames where blending sinks a heel or toe below its rest-pose height: blended
+  /// clips can dip a foot into the floor by a centimetre or two, a residual collision no tuning chain can fix.
+  bool keepFeetAboveGround = true;
   VelocitySpaceOptions space;
 };
 
@@ -128,6 +131,10 @@ private:
   std::vector<double> frameTime_, frameDuration_;  // per clip: s
   VelocitySpace space_;
 };
+
+/// Raises the root (free-flyer z) of `frames` smoothly wherever a heel or toe frame sinks below its height in
+/// `rest` (less a 2 mm tolerance). frames: configurations of size model.nq().
+void liftAboveGround(const Model& model, const VecX& rest, std::vector<VecX>& frames);
 
 /// Foot sliding of an animation of `model` (a mannequin with frames l_heel, l_toe, r_heel, r_toe): for each
 /// foot, stance frames are those whose lower point is below contactHeight (m) and slower than contactSpeed

@@ -3,6 +3,7 @@
 // cycles and frequencies, the hull report, determinism, and the foot-sliding measure itself.
 #include "animation/locomotion/locomotion_controller.hpp"
 #include "core/error.hpp"
+#include "core/kinematics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,6 +25,25 @@ const Character& mannequin() {
 const LocomotionController& controller() {
   static const LocomotionController ctl(mannequin(), loadMotionLibrary(kData + "/motions"));
   return ctl;
+}
+
+/// The blend alone, without the ground-clearance lift of the root.
+const LocomotionController& rawController() {
+  static const LocomotionController ctl(mannequin(), loadMotionLibrary(kData + "/motions"), [] {
+    LocomotionOptions o;
+    o.keepFeetAboveGround = false;
+    return o;
+  }());
+  return ctl;
+}
+
+/// Lowest heel or toe frame height (m) of configuration q.
+double lowestFoot(const Model& m, const VecX& q) {
+  Data d(m);
+  porter::forwardKinematics(m, d, q);
+  double z = 1e9;
+  for (const char* f : {"l_heel", "l_toe", "r_heel", "r_toe"}) z = std::min(z, porter::framePose(m, d, m.frameIndex(f)).translation().z());
+  return z;
 }
 
 int clipIndex(const std::string& name) {
@@ -74,7 +94,7 @@ TEST(LocomotionController, LibraryIsAnalysed) {
 }
 
 TEST(LocomotionController, BlendAtAClipsOwnVelocityReproducesTheClip) {
-  const LocomotionController& ctl = controller();
+  const LocomotionController& ctl = rawController();
   const Model& m = mannequin().model;
   for (const char* name : {"walk_0.8", "walk_1.4", "turn_left_45_1.0", "turn_right_90_0.6"}) {
     const int i = clipIndex(name);
@@ -131,6 +151,20 @@ TEST(LocomotionController, StraightWalksAtTheLibrarySpeedsKeepTheFeetPlanted) {
   // Between clips the blend still walks (a few cm per step at most).
   const LocomotionResult r = controller().animate(arc(0.95, 0.2, 6));
   EXPECT_LT(r.report.sliding.mean, 0.03);
+}
+
+TEST(LocomotionController, FeetNeverSinkBelowTheirRestHeight) {
+  // Blends (and the built-in clips themselves) can dip a foot into the floor; the controller lifts the root.
+  const Character& c = mannequin();
+  const double rest = lowestFoot(c.model, c.rest);
+  double rawLowest = 1e9;
+  for (const VecX& q : rawController().animate(arc(1.2, -0.5, 5, 30, 1.5)).frames)
+    rawLowest = std::min(rawLowest, lowestFoot(c.model, q));
+  const LocomotionResult r = controller().animate(arc(1.2, -0.5, 5, 30, 1.5));
+  for (const VecX& q : r.frames) EXPECT_GE(lowestFoot(c.model, q), rest - 0.002 - 1e-9);
+  // The lift is smooth: the root height never jumps by more than a few millimetres between frames.
+  for (size_t k = 1; k < r.frames.size(); ++k) EXPECT_LT(std::abs(r.frames[k][2] - r.frames[k - 1][2]), 0.01);
+  RecordProperty("raw_lowest_below_rest_mm", std::to_string((rest - rawLowest) * 1e3));
 }
 
 TEST(LocomotionController, OutputIsWithinLimitsWithArmsAtRest) {
