@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "animation/export/gltf_export.hpp"
@@ -297,4 +298,44 @@ TEST(GltfVerify, FilesWithoutACollisionSceneAreRefused) {
   opt.collision = false;
   const GltfDocument d = parseGlb(animation::encodeGlb(s, objectAnimation({Pose::Identity()}), opt), "v.glb");
   EXPECT_THROW(verifyGltf(d), Error);
+}
+
+TEST(GltfVerify, TurnedBoxAgainstAThickWallHasItsExactDepth) {
+  // A wall 1 m thick with its face at x = 0 and a 30 x 20 x 10 cm box turned at random, pushed in by up to 10 cm:
+  // the translational depth is exactly how far the deepest corner is past the face.
+  Scene s;
+  s.name = "thick wall";
+  addBox(s, "wall", Vec3(0.5, 5, 5), makePose(Vec3(0.5, 0, 2)));
+  const Vec3 half(0.15, 0.1, 0.05);
+  setObject(s, half);
+  Rng rng(11);
+  std::vector<Pose> poses;
+  std::vector<double> expected;
+  while (poses.size() < 60) {
+    const Vec3 axis(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (axis.norm() < 0.1) continue;
+    const Quat q(Eigen::AngleAxisd(rng.uniform(0, kPi), axis.normalized()));
+    Pose p = Pose::Identity();
+    p.linear() = q.toRotationMatrix();
+    double reach = 0;  // how far the box extends along +x from its centre
+    for (int c = 0; c < 8; ++c)
+      reach = std::max(reach, (p.linear() * Vec3(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(),
+                                                 c & 4 ? half.z() : -half.z())).x());
+    const double depth = rng.uniform(-0.02, 0.1);
+    if (std::abs(depth - 1e-3) < 2e-4) continue;  // not at the threshold itself (float32 keys)
+    p.translation() = Vec3(depth - reach, rng.uniform(-1, 1), 2 + rng.uniform(-1, 1));
+    poses.push_back(p);
+    expected.push_back(depth);
+  }
+  const VerifyReport r = verify(s, objectAnimation(poses));
+  std::map<int, double> found;
+  for (const Intersection& i : r.intersections) found[i.frame] = i.depth;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (expected[k] > 1e-3) {
+      ASSERT_TRUE(found.count(int(k))) << "frame " << k << " is " << expected[k] << " m in";
+      EXPECT_NEAR(found[int(k)], expected[k], 2e-5) << "frame " << k;
+    } else {
+      EXPECT_FALSE(found.count(int(k))) << "frame " << k << " is only " << expected[k] << " m in";
+    }
+  }
 }
