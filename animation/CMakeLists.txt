@@ -4,6 +4,11 @@ add_library(porter_animation
   animation.cpp
   body_world.cpp
   residual_collisions.cpp
+  tuning.cpp
+  tuning/warp.cpp
+  tuning/grasp_loops.cpp
+  tuning/adaptability_tuning.cpp
+  tuning/grasp_tuning.cpp
   generate_animation.cpp
   motion/bvh.cpp
   export/gltf_export.cpp

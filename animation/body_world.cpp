@@ -31,13 +31,19 @@ BodyWorld::BodyWorld(const Scene& scene) : scene_(scene), world_(std::make_uniqu
     chainBodies_.push_back(std::move(chains));
     groups_.push_back(std::move(gs));
   }
-  // A grasping hand touches the object by design.
+  // A grasping hand touches the object by design, and so does the end of its forearm: the forearm's capsule
+  // reaches the wrist centre, which sits a hand's half-thickness (1.5 cm) off the held surface, less than the
+  // capsule's radius, whatever the arm does short of an extreme wrist bend.
   for (const Grasp& g : scene.object.grasps) {
     const int c = characterIndex(scene, g.character);
     const Arm* arm = c >= 0 ? findArm(*scene.characters[c].character, g.arm) : nullptr;
     if (!arm) continue;
-    const int hand = scene.characters[c].character->model.frames()[arm->effector].body;
+    const Model& m = scene.characters[c].character->model;
+    const int hand = m.frames()[arm->effector].body;
     world_->ignorePair(groups_[c][hand], object_);
+    const int forearm = m.joint(hand).parent;
+    if (scene.characters[c].character->kind == CharacterKind::Mannequin && forearm >= 0)
+      world_->ignorePair(groups_[c][forearm], object_);
   }
   world_->resetCount();
 }
@@ -71,6 +77,16 @@ bool BodyWorld::chainCollides(int c, Chain chain) {
   for (GroupId g : everything_)
     if (std::find(mine.begin(), mine.end(), g) == mine.end()) others.push_back(g);
   return world_->anyCollision(mine, others, true);
+}
+
+bool BodyWorld::bodiesCollide(int c, const std::vector<int>& bodies) {
+  std::vector<GroupId> mine;
+  for (int b : bodies) mine.push_back(groups_[c][b]);
+  if (mine.empty()) return false;
+  std::vector<GroupId> others;
+  for (GroupId g : everything_)
+    if (std::find(mine.begin(), mine.end(), g) == mine.end()) others.push_back(g);
+  return world_->anyCollision(mine, others, false);
 }
 
 }  // namespace porter::animation

@@ -36,6 +36,11 @@ public:
   bool chainCollides(int c, Chain chain);
   /// Bodies of character c in the given chain.
   const std::vector<int>& chainBodies(int c, Chain chain) const;
+  /// True when any of the given bodies of character c collides with anything but each other (TUNING asks this
+  /// of one arm). The bodies as placed now.
+  bool bodiesCollide(int c, const std::vector<int>& bodies);
+
+  const Scene& scene() const { return scene_; }
 
   CollisionWorld& world() { return *world_; }
   std::uint64_t checks() const { return world_->checkCount(); }

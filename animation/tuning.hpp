@@ -5,6 +5,7 @@
 // collisions are not tuned: the pipeline removes the roadmap edge and plans again (§5.4).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "animation/residual_collisions.hpp"
 
@@ -15,6 +16,14 @@ struct TuningOptions {
   double maxJointSpeed = 3.0;   ///< rad/s: bound on how fast a tuned joint leaves and regains its posture
 };
 
+/// One block as tuning met it (after the blocks before it were tuned) and what became of it.
+struct TunedBlock {
+  CollisionBlock block;
+  bool success = false;
+  int firstChanged = -1, lastChanged = -1;  ///< frames tuning wrote: the block and its ramps (inclusive)
+  int attempts = 0;                         ///< random candidates drawn
+};
+
 struct TuningReport {
   bool success = true;
   int tunedFrames = 0;          ///< frames whose configuration tuning changed
@@ -23,6 +32,7 @@ struct TuningReport {
   std::string reason;           ///< why tuning failed, for the report
   double seconds = 0;
   std::uint64_t collisionChecks = 0;
+  std::vector<TunedBlock> blocks;  ///< in the order they were tuned; blocks already cleared are left out
 };
 
 /// Tunes `anim` in place so that the collisions of `before` (found on `anim` by findResidualCollisions) are gone.

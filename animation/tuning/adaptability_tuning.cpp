@@ -1,0 +1,102 @@
+#include "animation/tuning/adaptability_tuning.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace porter::animation::tuning {
+
+BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const CollisionBlock& block,
+                                   const GraspLoops& loops, Rng& rng, const TuningOptions& options) {
+  BlockOutcome out;
+  const Scene& scene = world.scene();
+  const int c = block.character;
+  const Character& ch = *scene.characters[c].character;
+  const Model& m = ch.model;
+  const int n = anim.numFrames();
+  std::vector<int> coords;  // configuration coordinates of the chain
+  for (int j : m.jointsInGroup(Chain::Adaptability))
+    for (int i = 0; i < m.joint(j).nq; ++i) coords.push_back(m.joint(j).idxQ + i);
+  if (coords.empty()) {
+    out.reason = scene.characters[c].name + " has no adaptability DOFs to bend";
+    out.badFrame = block.first;
+    return out;
+  }
+  const std::vector<VecX> original = anim.characters[c];
+  const std::vector<int> mine = loops.loopsOf(c);
+  std::vector<std::vector<double>> swivel(mine.size(), std::vector<double>(n));
+  for (std::size_t l = 0; l < mine.size(); ++l)
+    for (int k = 0; k < n; ++k) swivel[l][k] = loops.swivel(mine[l], original[k]);
+
+  VecX target = original[block.first];  // the random chain configuration (chain coordinates only matter)
+  // Frame k blended by alpha towards `target`, the grasping arms closed again; false when a loop can't close.
+  const auto blend = [&](int k, double a, VecX& q) {
+    q = original[k];
+    for (int i : coords) q[i] = (1 - a) * original[k][i] + a * target[i];
+    for (std::size_t l = 0; l < mine.size(); ++l)
+      if (!loops.close(mine[l], q, anim.object[k], swivel[l][k], original[k])) return false;
+    return true;
+  };
+  VecX q;
+  WarpProblem p;
+  p.numFrames = n;
+  p.first = block.first;
+  p.last = block.last;
+  p.feasible = [&](int k, double a) {
+    if (!blend(k, a, q)) return false;
+    world.placeFrame(anim, k);
+    world.placeCharacter(c, q);
+    // Case 2 of §5.3: a collision left on another chain is the next block's business.
+    return !world.chainCollides(c, Chain::Adaptability);
+  };
+  p.slope = [&](int k) {
+    double d = 1e-9;
+    for (int i : coords)
+      d = std::max({d, std::abs(target[i] - original[k][i]), std::abs(target[i] - original[k + 1][i])});
+    return options.maxJointSpeed / (anim.fps * d);
+  };
+
+  double bestCost = std::numeric_limits<double>::infinity();
+  WarpResult best;
+  VecX bestTarget;
+  int feasibleCandidates = 0;
+  for (out.attempts = 0; out.attempts < options.attemptsPerBlock; ) {
+    ++out.attempts;
+    for (int j : m.jointsInGroup(Chain::Adaptability)) {
+      const Joint& jt = m.joint(j);
+      target.segment(jt.idxQ, jt.nq) = jt.sample(rng);
+    }
+    WarpResult w = solveWarp(p);  // case 1 of §5.3: the chain still collides somewhere, draw again
+    if (!w.ok) {
+      if (out.badFrame < 0) out.badFrame = w.badFrame;
+      continue;
+    }
+    double cost = 0;
+    for (int k = w.lo; k <= w.hi; ++k)
+      for (int i : coords) cost += std::pow(w.alpha[k] * (target[i] - original[k][i]), 2);
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = std::move(w);
+      bestTarget = target;
+    }
+    if (++feasibleCandidates >= magic::kAdaptabilityCandidates) break;
+  }
+  if (!feasibleCandidates) {
+    out.reason = "no collision-free spine and head posture for " + scene.characters[c].name + " in frames " +
+                 std::to_string(block.first) + "-" + std::to_string(block.last) + " after " +
+                 std::to_string(out.attempts) + " random configurations";
+    if (out.badFrame < 0) out.badFrame = block.first;
+    return out;
+  }
+  target = bestTarget;
+  for (int k = best.lo; k <= best.hi; ++k) {
+    if (!blend(k, best.alpha[k], q)) continue;  // accepted by the warp, so it closes
+    anim.characters[c][k] = q;
+  }
+  out.ok = true;
+  out.badFrame = -1;
+  out.firstChanged = best.lo;
+  out.lastChanged = best.hi;
+  return out;
+}
+
+}  // namespace porter::animation::tuning

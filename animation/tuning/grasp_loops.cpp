@@ -1,0 +1,126 @@
+#include "animation/tuning/grasp_loops.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/kinematics.hpp"
+
+namespace porter::animation::tuning {
+
+VecX armAngles(const Model& model, const Arm& arm, const VecX& q) {
+  int n = 0;
+  for (int j : arm.joints) n += model.joint(j).nq;
+  VecX a(n);
+  int i = 0;
+  for (int j : arm.joints) {
+    const Joint& jt = model.joint(j);
+    a.segment(i, jt.nq) = q.segment(jt.idxQ, jt.nq);
+    i += jt.nq;
+  }
+  return a;
+}
+
+void setArmAngles(const Model& model, const Arm& arm, const VecX& angles, VecX& q) {
+  int i = 0;
+  for (int j : arm.joints) {
+    const Joint& jt = model.joint(j);
+    q.segment(jt.idxQ, jt.nq) = angles.segment(i, jt.nq);
+    i += jt.nq;
+  }
+}
+
+GraspLoops::GraspLoops(const Scene& scene) : scene_(scene) {
+  for (const Grasp& g : scene.object.grasps) {
+    const int c = characterIndex(scene, g.character);
+    if (c < 0) continue;
+    const Character& ch = *scene.characters[c].character;
+    const Arm* arm = findArm(ch, g.arm);
+    if (!arm) continue;
+    GraspLoop l;
+    l.character = c;
+    l.arm = arm;
+    l.frame = g.frame;
+    if (ch.kind == CharacterKind::Mannequin) l.human = std::make_unique<HumanArmIK>(ch.model, *arm);
+    else l.robot = std::make_unique<RobotArmIK>(ch.model, *arm);
+    l.bodies = arm->joints;  // joint k moves body k
+    loops_.push_back(std::move(l));
+  }
+}
+
+std::vector<int> GraspLoops::loopsOf(int c) const {
+  std::vector<int> r;
+  for (int i = 0; i < static_cast<int>(loops_.size()); ++i)
+    if (loops_[i].character == c) r.push_back(i);
+  return r;
+}
+
+double GraspLoops::swivel(int i, const VecX& q) const {
+  const GraspLoop& l = loops_[i];
+  if (!l.human) return std::numeric_limits<double>::quiet_NaN();
+  return l.human->swivelOf(armAngles(scene_.characters[l.character].character->model, *l.arm, q));
+}
+
+namespace {
+
+// The feasible swivel nearest phi over every branch's intervals (angles compared on the circle).
+bool nearestFeasibleSwivel(const std::vector<SwivelInterval>& intervals, double phi, double& out) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const SwivelInterval& s : intervals) {
+    // Bring phi into [lo, lo + 2 pi).
+    double p = s.lo + std::fmod(std::fmod(phi - s.lo, 2 * kPi) + 2 * kPi, 2 * kPi);
+    double cand, d;
+    if (p <= s.hi) {
+      cand = p;
+      d = 0;
+    } else {
+      const double dHi = p - s.hi, dLo = s.lo + 2 * kPi - p;
+      // Just inside the interval: its ends are where a joint limit is met exactly.
+      const double in = std::min(1e-6, 0.5 * (s.hi - s.lo));
+      cand = dHi < dLo ? s.hi - in : s.lo + in;
+      d = std::min(dHi, dLo);
+    }
+    if (d < best) {
+      best = d;
+      out = wrapAngle(cand);
+    }
+  }
+  return std::isfinite(best);
+}
+
+}  // namespace
+
+bool GraspLoops::close(int i, VecX& q, const Pose& object, double phi, const VecX& reference) const {
+  const GraspLoop& l = loops_[i];
+  const Model& m = scene_.characters[l.character].character->model;
+  const Pose target = object * l.frame;
+  IkOptions opt;
+  opt.previous = armAngles(m, *l.arm, reference);
+  if (l.robot) {
+    VecX trial = q;
+    if (!l.robot->solve(m, trial, Pose::Identity(), target, opt).ok()) return false;
+    q = trial;
+    return true;
+  }
+  const Pose shoulder = l.human->shoulderFrame(m, q, Pose::Identity());
+  VecX arm = opt.previous;
+  IkResult r = l.human->solveWithSwivel(shoulder, target, phi, arm, opt);
+  if (!r.ok()) {
+    double nearest = 0;
+    if (!nearestFeasibleSwivel(l.human->swivelIntervals(shoulder, target), phi, nearest)) return false;
+    arm = opt.previous;
+    r = l.human->solveWithSwivel(shoulder, target, nearest, arm, opt);
+    if (!r.ok()) return false;
+  }
+  setArmAngles(m, *l.arm, arm, q);
+  return true;
+}
+
+double GraspLoops::closureError(int i, const VecX& q, const Pose& object) const {
+  const GraspLoop& l = loops_[i];
+  const Model& m = scene_.characters[l.character].character->model;
+  Data d(m);
+  forwardKinematics(m, d, q);
+  return (framePose(m, d, l.arm->effector).translation() - (object * l.frame).translation()).norm();
+}
+
+}  // namespace porter::animation::tuning

@@ -1,0 +1,52 @@
+#pragma once
+// The closed loops of the carrying system (§3.1.3, §5.3): every grasp of the object is a loop through the
+// character's body, its arm and the object. Tuning moves either the body above an arm (adaptability) or the
+// object and the arms' free parameters (grasp); the arms are passive and IK closes every loop again.
+#include <memory>
+#include <vector>
+
+#include "animation/animation.hpp"
+#include "animation/ik/human_arm_ik.hpp"
+#include "animation/ik/robot_arm_ik.hpp"
+
+namespace porter::animation::tuning {
+
+struct GraspLoop {
+  int character = -1;
+  const Arm* arm = nullptr;
+  Pose frame = Pose::Identity();  ///< grip frame in the object frame
+  std::unique_ptr<HumanArmIK> human;  ///< mannequin arm (7 DOF, swivel angle free)
+  std::unique_ptr<RobotArmIK> robot;  ///< robot arm (6R, discrete branches)
+  std::vector<int> bodies;        ///< the arm's bodies (one per arm joint)
+};
+
+class GraspLoops {
+public:
+  explicit GraspLoops(const Scene& scene);
+
+  const std::vector<GraspLoop>& loops() const { return loops_; }
+  /// Indices into loops() of character c's grasps.
+  std::vector<int> loopsOf(int c) const;
+
+  /// Swivel (radians) of loop i's human arm in configuration q (size nq); NaN for a robot arm.
+  double swivel(int i, const VecX& q) const;
+
+  /// Closes loop i on the object at `object` (world pose), writing the arm angles into q (size nq). Human arm:
+  /// the swivel `phi` when it is feasible, else the feasible one nearest it; `reference` (full configuration)
+  /// gives the branch tie-breaks. Robot: the solution nearest `reference`'s arm. False when the loop can't close
+  /// (q unchanged then).
+  bool close(int i, VecX& q, const Pose& object, double phi, const VecX& reference) const;
+
+  /// Distance (metres) from loop i's hand frame to its grasp frame for q and the object at `object`.
+  double closureError(int i, const VecX& q, const Pose& object) const;
+
+private:
+  const Scene& scene_;
+  std::vector<GraspLoop> loops_;
+};
+
+/// The arm angles (every arm joint's coordinates, shoulder first) of q.
+VecX armAngles(const Model& model, const Arm& arm, const VecX& q);
+void setArmAngles(const Model& model, const Arm& arm, const VecX& angles, VecX& q);
+
+}  // namespace porter::animation::tuning

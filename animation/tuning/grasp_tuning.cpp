@@ -1,0 +1,270 @@
+#include "animation/tuning/grasp_tuning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "core/kinematics.hpp"
+
+namespace porter::animation::tuning {
+
+namespace {
+
+// A sample of the loops' free parameters: a displacement of the object (the active part: world translation and
+// yaw about the world vertical through its origin, so a level object stays level) and a swivel change per loop
+// of the block's character (the passive arms' one free parameter).
+struct LoopSample {
+  Vec3 shift = Vec3::Zero();
+  double yaw = 0;
+  std::vector<double> swivel;  // per entry of `mine`
+  bool movesObject() const { return shift.squaredNorm() > 0 || yaw != 0; }
+  double amplitude() const {  // radians, for the speed bound
+    double d = std::max(std::abs(yaw), shift.norm() / magic::kArmLever);
+    for (double v : swivel) d = std::max(d, std::abs(v));
+    return d;
+  }
+};
+
+Pose displaced(const Pose& object, const LoopSample& s, double a) {
+  Pose p = object;
+  p.linear() = expSO3(Vec3(0, 0, a * s.yaw)) * object.linear();
+  p.translation() = object.translation() + a * s.shift;
+  return p;
+}
+
+class GraspTuner {
+public:
+  GraspTuner(BodyWorld& world, Animation& anim, const CollisionBlock& block, const GraspLoops& loops, Rng& rng,
+             const TuningOptions& options)
+      : world_(world), anim_(anim), block_(block), loops_(loops), rng_(rng), options_(options),
+        c_(block.character), mine_(loops.loopsOf(block.character)) {
+    for (const GraspLoop& l : loops.loops())
+      if (std::find(carriers_.begin(), carriers_.end(), l.character) == carriers_.end())
+        carriers_.push_back(l.character);
+    if (std::find(carriers_.begin(), carriers_.end(), c_) == carriers_.end()) carriers_.push_back(c_);
+  }
+
+  BlockOutcome run();
+
+private:
+  using Check = std::function<bool()>;
+  using Sampler = std::function<bool(LoopSample&)>;
+  void snapshot();
+  bool blend(int k, double a);
+  void place(int k);
+  bool tuneFrames(int first, int last, const Sampler& sample, const Check& check, bool pin, double unsolved,
+                  int& attempts);
+  // Runs of frames of the block where `hit` holds for the animation as it is now (first, last), runs closer than
+  // kMergeGap frames merged: their ramps would overlap anyway.
+  std::vector<std::pair<int, int>> runs(const Check& hit);
+
+  BodyWorld& world_;
+  Animation& anim_;
+  const CollisionBlock& block_;
+  const GraspLoops& loops_;
+  Rng& rng_;
+  const TuningOptions& options_;
+  const int c_;
+  const std::vector<int> mine_;
+  std::vector<int> carriers_;
+  // The motion the current warp starts from, and its swivels per loop and frame.
+  std::vector<std::vector<VecX>> original_;
+  std::vector<Pose> originalObject_;
+  std::vector<std::vector<double>> swivel_;
+  // The candidate under test and the configuration it gives at one frame.
+  LoopSample s_;
+  std::vector<VecX> q_;
+  Pose obj_;
+  int lo_ = -1, hi_ = -1;
+};
+
+void GraspTuner::snapshot() {
+  original_ = anim_.characters;
+  originalObject_ = anim_.object;
+  const int nl = static_cast<int>(loops_.loops().size());
+  swivel_.assign(nl, std::vector<double>(anim_.numFrames()));
+  for (int l = 0; l < nl; ++l)
+    for (int k = 0; k < anim_.numFrames(); ++k)
+      swivel_[l][k] = loops_.swivel(l, original_[loops_.loops()[l].character][k]);
+  q_.resize(original_.size());
+}
+
+// Frame k at blend a: the object displaced by a of the sample, the swivels shifted by a of theirs, and every loop
+// that moved closed again by IK; false when one can't close.
+bool GraspTuner::blend(int k, double a) {
+  obj_ = displaced(originalObject_[k], s_, a);
+  for (int ci : carriers_) q_[ci] = original_[ci][k];
+  const int nl = static_cast<int>(loops_.loops().size());
+  for (int l = 0; l < nl; ++l) {
+    const GraspLoop& loop = loops_.loops()[l];
+    double phi = swivel_[l][k];
+    bool moved = s_.movesObject();
+    for (std::size_t i = 0; i < mine_.size(); ++i)
+      if (mine_[i] == l && loop.human && s_.swivel[i] != 0) {
+        phi += a * s_.swivel[i];
+        moved = true;
+      }
+    if (moved && !loops_.close(l, q_[loop.character], obj_, phi, original_[loop.character][k])) return false;
+  }
+  return true;
+}
+
+void GraspTuner::place(int k) {
+  world_.placeFrame(anim_, k);
+  world_.placeObject(obj_);
+  for (int ci : carriers_) world_.placeCharacter(ci, q_[ci]);
+}
+
+std::vector<std::pair<int, int>> GraspTuner::runs(const Check& hit) {
+  std::vector<std::pair<int, int>> out;
+  for (int k = block_.first; k <= block_.last; ++k) {
+    world_.placeFrame(anim_, k);
+    if (!hit()) continue;
+    if (!out.empty() && k - out.back().second <= magic::kMergeGap) out.back().second = k;
+    else out.push_back({k, k});
+  }
+  return out;
+}
+
+// One warp of §5.3 over frames [first, last]: candidates drawn by `sample`, each frame acceptable when `check`
+// holds once placed; the closest of the acceptable candidates is written into the animation.
+bool GraspTuner::tuneFrames(int first, int last, const Sampler& sample, const Check& check, bool pin,
+                            double unsolved, int& attempts) {
+  snapshot();
+  WarpProblem p;
+  p.numFrames = anim_.numFrames();
+  p.first = first;
+  p.last = last;
+  p.pinStart = p.pinEnd = pin;
+  p.maxUnsolvedFraction = unsolved;
+  p.feasible = [&](int k, double a) {
+    if (!blend(k, a)) return false;
+    place(k);
+    return check();
+  };
+  p.slope = [&](int) { return options_.maxJointSpeed / (anim_.fps * std::max(1e-9, s_.amplitude())); };
+  double bestCost = std::numeric_limits<double>::infinity();
+  WarpResult best;
+  LoopSample bestSample;
+  int found = 0;
+  const int budget = std::max(1, options_.attemptsPerBlock / 2);
+  for (int i = 0; i < budget && found < magic::kGraspCandidates; ++i) {
+    ++attempts;
+    LoopSample cand;
+    if (!sample(cand)) continue;
+    s_ = cand;
+    WarpResult w = solveWarp(p);  // case 1 of §5.3: still colliding somewhere, draw again
+    if (!w.ok) continue;
+    ++found;
+    // Fewest frames left colliding first, then the smallest deviation.
+    double cost = 1e6 * w.numUnsolved;
+    for (int k = w.lo; k <= w.hi; ++k) cost += std::pow(w.alpha[k] * s_.amplitude(), 2);
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = std::move(w);
+      bestSample = s_;
+    }
+  }
+  if (!found) return false;
+  s_ = bestSample;
+  for (int k = best.lo; k <= best.hi; ++k) {
+    if (!blend(k, best.alpha[k])) continue;  // accepted by the warp, so it closes
+    anim_.object[k] = obj_;
+    for (int ci : carriers_) anim_.characters[ci][k] = q_[ci];
+  }
+  lo_ = lo_ < 0 ? best.lo : std::min(lo_, best.lo);
+  hi_ = std::max(hi_, best.hi);
+  return true;
+}
+
+BlockOutcome GraspTuner::run() {
+  BlockOutcome out;
+  const Scene& scene = world_.scene();
+  const Animation untouched = anim_;
+  const auto chainHit = [&]() {
+    for (int ci : carriers_)
+      if (world_.chainCollides(ci, Chain::Grasp)) return true;
+    // The object against the environment is charged to the first character's grasp chain.
+    return c_ == 0 && world_.world().collidesWithEnvironment(world_.objectGroup());
+  };
+
+  // Passive parts first, each loop on its own (Algorithm 1 processes several loops as separate chains): the
+  // elbow of an arm that collides swivels away, the object stays on its trajectory.
+  for (std::size_t i = 0; i < mine_.size(); ++i) {
+    const GraspLoop& loop = loops_.loops()[mine_[i]];
+    if (!loop.human) continue;
+    const Check armHit = [&]() { return world_.bodiesCollide(c_, loop.bodies); };
+    const Check armFree = [&]() { return !world_.bodiesCollide(c_, loop.bodies); };
+    const Sampler swivelOnly = [&](LoopSample& cand) {
+      cand.swivel.assign(mine_.size(), 0.0);
+      cand.swivel[i] = rng_.uniform(-magic::kMaxSwivelOffset, magic::kMaxSwivelOffset);
+      return true;
+    };
+    // Frames no swivel clears (a hand against a door jamb) are left to the object.
+    for (const auto& [first, last] : runs(armHit))
+      tuneFrames(first, last, swivelOnly, armFree, false, magic::kUnsolvedFraction, out.attempts);
+  }
+
+  // The active part: what is left (arms that could not swivel clear, the object in the environment, robot arms)
+  // is cleared by moving the object inside the intersection of the arms' reachable shells, every swivel with it.
+  for (const auto& [first, last] : runs(chainHit)) {
+    // Algorithm 2's closure range, approximated by the spherical shells of §3.1.3 at the middle frame.
+    const int mid = (first + last) / 2;
+    const auto insideShells = [&](const LoopSample& cand) {
+      const Pose o = displaced(anim_.object[mid], cand, 1);
+      for (const GraspLoop& l : loops_.loops()) {
+        const Model& m = scene.characters[l.character].character->model;
+        Data d(m);
+        forwardKinematics(m, d, anim_.characters[l.character][mid]);
+        const Vec3 shoulder = d.jointFrames[l.arm->joints.front()].translation();
+        const double r = ((o * l.frame).translation() - shoulder).norm();
+        if (r < l.arm->minReach || r > l.arm->maxReach) return false;
+      }
+      return true;
+    };
+    const Sampler active = [&](LoopSample& cand) {
+      for (int l : mine_)
+        cand.swivel.push_back(loops_.loops()[l].human
+                                  ? rng_.uniform(-magic::kMaxSwivelOffset, magic::kMaxSwivelOffset)
+                                  : 0.0);
+      for (int tries = 0; tries < 20; ++tries) {
+        do {
+          cand.shift = Vec3(rng_.uniform(-1, 1), rng_.uniform(-1, 1), rng_.uniform(-1, 1));
+        } while (cand.shift.squaredNorm() > 1);
+        cand.shift *= magic::kMaxObjectShift;
+        cand.yaw = rng_.uniform(-magic::kMaxObjectYaw, magic::kMaxObjectYaw);
+        if (insideShells(cand)) return true;
+      }
+      return false;
+    };
+    const Check free = [&]() {
+      // The moved object must not reach into a carrier's head or torso either.
+      for (int ci : carriers_)
+        if (world_.chainCollides(ci, Chain::Grasp) || world_.chainCollides(ci, Chain::Adaptability)) return false;
+      return !world_.world().collidesWithEnvironment(world_.objectGroup());
+    };
+    // The object keeps its start and goal poses: the first and last frames are pinned.
+    if (!tuneFrames(first, last, active, free, true, 0, out.attempts)) {
+      anim_ = untouched;
+      out.badFrame = first;
+      out.reason = "no collision-free closure of the arms of " + scene.characters[c_].name + " in frames " +
+                   std::to_string(first) + "-" + std::to_string(last) + " after " + std::to_string(out.attempts) +
+                   " random loop samples";
+      return out;
+    }
+  }
+  out.ok = true;
+  out.firstChanged = lo_;
+  out.lastChanged = hi_;
+  return out;
+}
+
+}  // namespace
+
+BlockOutcome tuneGraspBlock(BodyWorld& world, Animation& anim, const CollisionBlock& block, const GraspLoops& loops,
+                            Rng& rng, const TuningOptions& options) {
+  return GraspTuner(world, anim, block, loops, rng, options).run();
+}
+
+}  // namespace porter::animation::tuning

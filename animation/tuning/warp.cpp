@@ -1,0 +1,110 @@
+#include "animation/tuning/warp.hpp"
+
+#include <algorithm>
+
+namespace porter::animation::tuning {
+
+double minFeasibleAlpha(const WarpProblem& p, int k, double from) {
+  from = std::clamp(from, 0.0, 1.0);
+  const double step = 1.0 / magic::kAlphaSteps;
+  double prev = from, a = from;
+  // alpha = 0 is the original frame, known to collide inside the block; outside it may be free.
+  bool found = from > 0 ? p.feasible(k, from) : false;
+  if (found) return from;
+  while (!found && a < 1.0) {
+    prev = a;
+    a = std::min(1.0, a + step);
+    found = p.feasible(k, a);
+  }
+  if (!found) return -1;
+  // The contact lies between prev (colliding) and a (free): bisect towards it.
+  double lo = prev, hi = a;
+  for (int i = 0; i < magic::kAlphaBisections; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid > 0 && p.feasible(k, mid)) hi = mid;
+    else lo = mid;
+  }
+  const double withMargin = std::min(1.0, hi + magic::kAlphaMargin);
+  if (withMargin > hi && p.feasible(k, withMargin)) return withMargin;
+  return hi;
+}
+
+std::vector<double> spreadProfile(const std::vector<double>& req, const std::function<double(int)>& slope) {
+  std::vector<double> a = req;
+  const int n = static_cast<int>(a.size());
+  for (int k = 1; k < n; ++k) a[k] = std::max(a[k], a[k - 1] - slope(k - 1));
+  for (int k = n - 2; k >= 0; --k) a[k] = std::max(a[k], a[k + 1] - slope(k));
+  return a;
+}
+
+WarpResult solveWarp(const WarpProblem& p) {
+  WarpResult r;
+  const int n = p.numFrames;
+  std::vector<double> req(n, 0.0);
+  std::vector<double> checked(n, -1.0);  // the alpha each frame was last found acceptable at
+  r.unsolved.assign(n, false);
+  const int maxUnsolved = static_cast<int>(p.maxUnsolvedFraction * (p.last - p.first + 1));
+  for (int k = p.first; k <= p.last; ++k) {
+    // Frames inside the block that are already free (between two contacts) need no blend of their own.
+    if (p.feasible(k, 0.0)) {
+      checked[k] = 0;
+      continue;
+    }
+    req[k] = minFeasibleAlpha(p, k, 0.0);
+    if (req[k] < 0) {
+      if (r.numUnsolved < maxUnsolved) {
+        r.unsolved[k] = true;
+        ++r.numUnsolved;
+        req[k] = 0;
+        continue;
+      }
+      r.badFrame = k;
+      return r;
+    }
+    checked[k] = req[k];
+  }
+  if (r.numUnsolved == p.last - p.first + 1) {
+    r.badFrame = p.first;
+    return r;
+  }
+  // Slopes are evaluated once: they depend on the frame, not on the profile.
+  std::vector<double> slopes(std::max(0, n - 1));
+  for (int k = 0; k + 1 < n; ++k) slopes[k] = std::max(1e-6, p.slope(k));
+  const auto slope = [&](int k) { return slopes[k]; };
+  for (int pass = 0; pass < magic::kWarpPasses; ++pass) {
+    r.alpha = spreadProfile(req, slope);
+    bool raised = false;
+    for (int k = 0; k < n; ++k) {
+      const double a = r.alpha[k];
+      if (a <= 0 || a == checked[k] || r.unsolved[k]) continue;
+      if (p.feasible(k, a)) {
+        checked[k] = a;
+        continue;
+      }
+      const double up = minFeasibleAlpha(p, k, a);
+      if (up < 0) {
+        r.badFrame = k;
+        return r;
+      }
+      req[k] = up;
+      checked[k] = up;
+      raised = true;
+    }
+    if (raised) continue;
+    if ((p.pinStart && r.alpha.front() > 0) || (p.pinEnd && r.alpha.back() > 0)) {
+      r.badFrame = p.pinStart && r.alpha.front() > 0 ? 0 : n - 1;
+      return r;
+    }
+    for (int k = 0; k < n; ++k)
+      if (r.alpha[k] > 0) {
+        if (r.lo < 0) r.lo = k;
+        r.hi = k;
+      }
+    r.ok = true;
+    return r;
+  }
+  r.badFrame = p.first;
+  return r;
+}
+
+}  // namespace porter::animation::tuning

@@ -1,0 +1,61 @@
+#pragma once
+// The collision-driven warping of §5.3, shared by both tuning methods: a block of frames is blended from the
+// original motion (alpha = 0) towards a modified one (alpha = 1), alpha chosen per frame by the collision checker
+// as small as still collision-free, then spread over the neighbouring frames so that it never changes faster
+// than the joint-speed bound allows (the chain leaves and regains its posture smoothly, no jumps).
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace porter::animation::tuning {
+
+namespace magic {
+constexpr int kAlphaSteps = 16;      ///< coarse scan of alpha in [0, 1] before bisection
+constexpr int kAlphaBisections = 4;  ///< refinement of the first collision-free alpha: 1/256
+constexpr double kAlphaMargin = 1.0 / 32;  ///< pushed past the contact when that stays free (clearance)
+constexpr int kWarpPasses = 8;       ///< rounds of "check the spread profile, raise where it collides"
+}  // namespace magic
+
+struct WarpProblem {
+  int numFrames = 0;
+  int first = 0, last = 0;  ///< the colliding block, inclusive
+  /// True when frame k is acceptable at blend alpha in (0, 1] (places the world and asks the checker).
+  std::function<bool(int k, double alpha)> feasible;
+  /// Largest |alpha(k+1) - alpha(k)| (> 0) between frame k and k+1.
+  std::function<double(int k)> slope;
+  /// The first / last frame of the animation must keep alpha = 0 (the object's start and goal poses).
+  bool pinStart = false, pinEnd = false;
+  /// Frames of the block with no acceptable alpha are left as they are (another method will take them) instead
+  /// of failing the warp, up to this fraction of the block's frames; 0: every frame must be cleared.
+  double maxUnsolvedFraction = 0;
+};
+
+struct WarpResult {
+  bool ok = false;
+  std::vector<double> alpha;  ///< size numFrames; 0 outside [lo, hi]
+  int lo = -1, hi = -1;       ///< frames with alpha > 0
+  int badFrame = -1;          ///< on failure: a frame with no acceptable alpha
+  std::vector<bool> unsolved;  ///< size numFrames: block frames left colliding (maxUnsolvedFraction > 0)
+  int numUnsolved = 0;
+};
+
+/// What one tuning method did with one block.
+struct BlockOutcome {
+  bool ok = false;
+  int firstChanged = -1, lastChanged = -1;  ///< frames written (the block and its ramps), inclusive
+  int badFrame = -1;                        ///< on failure: a frame no candidate could clear
+  int attempts = 0;                         ///< random candidates drawn
+  std::string reason;
+};
+
+/// Smallest acceptable alpha in [from, 1] at frame k, or a negative value when there is none.
+double minFeasibleAlpha(const WarpProblem& p, int k, double from);
+
+/// The smallest profile >= req that respects the slopes (two-pass max-plus spreading; exact on a line).
+std::vector<double> spreadProfile(const std::vector<double>& req, const std::function<double(int)>& slope);
+
+/// Solves the warp: per-frame smallest collision-free alpha over the block, spread, every touched frame checked
+/// and raised where the spread profile collides, until the whole profile is acceptable.
+WarpResult solveWarp(const WarpProblem& p);
+
+}  // namespace porter::animation::tuning
