@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
@@ -54,6 +55,28 @@ int runVerify(const std::vector<std::string>& args) {
     std::snprintf(t, sizeof t, "%.3f", i.time);
     std::cout << "frame " << i.frame << " (t " << t << " s): " << i.a << " x " << i.b << " intersect by " << mm(i.depth)
               << " at (" << i.point.x() << ", " << i.point.y() << ", " << i.point.z() << ")\n";
+  }
+  // The same findings by pair: which frames, how deep at worst.
+  struct PairSummary {
+    int frames = 0, first = 0, last = 0, deepestFrame = 0;
+    double deepest = 0;
+  };
+  std::map<std::pair<std::string, std::string>, PairSummary> pairs;
+  for (const Intersection& i : rep.intersections) {
+    PairSummary& p = pairs[{i.a, i.b}];
+    if (p.frames++ == 0) p.first = i.frame;
+    p.last = i.frame;
+    if (i.depth > p.deepest) p.deepest = i.depth, p.deepestFrame = i.frame;
+  }
+  if (!pairs.empty()) std::cout << "by pair:\n";
+  shown = 0;
+  for (const auto& [names, p] : pairs) {
+    if (shown++ == kLinesShown) {
+      std::cout << "  ... and " << pairs.size() - kLinesShown << " more pairs\n";
+      break;
+    }
+    std::cout << "  " << names.first << " x " << names.second << ": " << p.frames << " frames in " << p.first << "-"
+              << p.last << ", deepest " << mm(p.deepest) << " at frame " << p.deepestFrame << "\n";
   }
   shown = 0;
   for (const ClosureError& c : rep.closureErrors) {
@@ -124,6 +147,15 @@ int runVerify(const std::vector<std::string>& args) {
                         {"depth_m", i.depth},
                         {"point", {i.point.x(), i.point.y(), i.point.z()}}});
     }
+    auto& byPair = j["intersections"]["pairs"] = nlohmann::json::array();
+    for (const auto& [names, p] : pairs)
+      byPair.push_back({{"a", names.first},
+                        {"b", names.second},
+                        {"frames", p.frames},
+                        {"first", p.first},
+                        {"last", p.last},
+                        {"max_depth_m", p.deepest},
+                        {"deepest_frame", p.deepestFrame}});
     j["intersections"]["count"] = rep.intersections.size();
     j["intersections"]["frames"] = rep.intersectingFrames;
     j["intersections"]["max_depth_m"] = rep.maxDepth;
@@ -133,7 +165,7 @@ int runVerify(const std::vector<std::string>& args) {
     j["closure"] = {{"checked", rep.closureChecked},
                     {"max_m", rep.maxClosureDistance},
                     {"max_angle_rad", rep.maxClosureAngle},
-                    {"frames_over_tolerance", rep.closureErrors.size()}};
+                    {"frames_over_tolerance", rep.closureErrors.size()}};  // (frame, grasp) entries
     j["horizontal"] = {{"checked", rep.horizontalChecked},
                        {"max_tilt_rad", rep.maxTilt},
                        {"frames_over_tolerance", rep.tiltedFrames}};
