@@ -46,3 +46,12 @@ add_executable(porter_unit_animation
 target_link_libraries(porter_unit_animation PRIVATE porter_animation GTest::gtest_main)
 target_compile_definitions(porter_unit_animation PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
 gtest_discover_tests(porter_unit_animation DISCOVERY_MODE PRE_TEST)
+
+# porter verify's GLB reader and intersection checker (cli/), on files made by the exporter.
+add_executable(porter_unit_verify
+  test_gltf_reader.cpp
+  test_gltf_verify.cpp
+)
+target_link_libraries(porter_unit_verify PRIVATE porter_verify porter_animation GTest::gtest_main)
+target_compile_definitions(porter_unit_verify PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
+gtest_discover_tests(porter_unit_verify DISCOVERY_MODE PRE_TEST)
