@@ -19,6 +19,13 @@ add_library(porter_gui STATIC
   view_decorations.cpp
   osg_convert.cpp
   character_node.cpp
+  stage_worker.cpp
+  planning_panel.cpp
+  roadmap_drawing.cpp
+  animation_drawing.cpp
+  timeline.cpp
+  velocity_space_view.cpp
+  frame_export.cpp
 )
 target_include_directories(porter_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(porter_gui SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})

@@ -1,0 +1,221 @@
+#include "gui/planning_panel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <limits>
+
+#include "planner/planner.hpp"
+
+namespace porter::gui {
+
+const char* stageName(Stage s) {
+  switch (s) {
+    case Stage::Learn: return "Build roadmap";
+    case Stage::Plan: return "Plan";
+    case Stage::Animate: return "Animate";
+    case Stage::Tune: return "Tune";
+  }
+  return "";
+}
+
+PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("planningPanel");
+  const porter::planner::PlannerOptions defaults = porter::planner::PathPlanningOptions::defaultPlannerOptions();
+
+  planner_ = new QComboBox;
+  planner_->setObjectName("planner");
+  refreshPlanners();
+  seed_ = new QSpinBox;
+  seed_->setObjectName("seed");
+  seed_->setRange(0, std::numeric_limits<int>::max());
+  seed_->setSpecialValueText(tr("scene's"));
+  maxFailures_ = new QSpinBox;
+  maxFailures_->setObjectName("maxFailures");
+  maxFailures_->setRange(1, 100000);
+  maxFailures_->setValue(defaults.maxFailures);
+  maxFailures_->setToolTip(tr("Visibility PRM stops after this many samples in a row that add nothing"));
+  maxNodes_ = new QSpinBox;
+  maxNodes_->setObjectName("maxNodes");
+  maxNodes_->setRange(2, 1000000);
+  maxNodes_->setValue(defaults.maxNodes);
+  connectDistance_ = new QDoubleSpinBox;
+  connectDistance_->setObjectName("connectDistance");
+  connectDistance_->setRange(0, 1000);
+  connectDistance_->setDecimals(2);
+  connectDistance_->setSpecialValueText(tr("unbounded"));
+  connectDistance_->setValue(std::isfinite(defaults.maxConnectDistance) ? defaults.maxConnectDistance : 0);
+  shortcuts_ = new QSpinBox;
+  shortcuts_->setObjectName("shortcuts");
+  shortcuts_->setRange(0, 100000);
+  shortcuts_->setValue(porter::planner::PathPlanningOptions{}.shortcutIterations);
+
+  auto* params = new QGroupBox(tr("Planner"));
+  auto* form = new QFormLayout(params);
+  form->addRow(tr("Planner"), planner_);
+  form->addRow(tr("Seed"), seed_);
+  form->addRow(tr("Max failures"), maxFailures_);
+  form->addRow(tr("Max nodes"), maxNodes_);
+  form->addRow(tr("Connect distance"), connectDistance_);
+  form->addRow(tr("Shortcut tries"), shortcuts_);
+
+  auto makeButton = [](const QString& text, const char* name) {
+    auto* b = new QPushButton(text);
+    b->setObjectName(name);
+    return b;
+  };
+  learn_ = makeButton(tr("Build roadmap"), "buildRoadmap");
+  cancel_ = makeButton(tr("Cancel"), "cancel");
+  plan_ = makeButton(tr("Plan"), "stagePlan");
+  animate_ = makeButton(tr("Animate"), "stageAnimate");
+  tune_ = makeButton(tr("Tune"), "stageTune");
+  progress_ = new QProgressBar;
+  progress_->setObjectName("progress");
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  progress_->setTextVisible(false);
+  counters_ = new QLabel(tr("no roadmap"));
+  counters_->setObjectName("counters");
+  counters_->setWordWrap(true);
+  auto timeLabel = [](const char* name) {
+    auto* l = new QLabel(QStringLiteral("–"));
+    l->setObjectName(name);
+    l->setMinimumWidth(90);
+    return l;
+  };
+  learnTime_ = timeLabel("timeLearn");
+  planTime_ = timeLabel("timePlan");
+  animateTime_ = timeLabel("timeAnimate");
+  tuneTime_ = timeLabel("timeTune");
+
+  auto* stages = new QGroupBox(tr("Stages"));
+  auto* grid = new QGridLayout(stages);
+  grid->addWidget(learn_, 0, 0);
+  grid->addWidget(learnTime_, 0, 1);
+  grid->addWidget(cancel_, 0, 2);
+  grid->addWidget(progress_, 1, 0, 1, 3);
+  grid->addWidget(counters_, 2, 0, 1, 3);
+  grid->addWidget(plan_, 3, 0);
+  grid->addWidget(planTime_, 3, 1);
+  grid->addWidget(new QLabel(QStringLiteral("→")), 3, 2);
+  grid->addWidget(animate_, 4, 0);
+  grid->addWidget(animateTime_, 4, 1);
+  grid->addWidget(new QLabel(QStringLiteral("→")), 4, 2);
+  grid->addWidget(tune_, 5, 0);
+  grid->addWidget(tuneTime_, 5, 1);
+
+  auto check = [](const QString& text, const char* name, bool on) {
+    auto* c = new QCheckBox(text);
+    c->setObjectName(name);
+    c->setChecked(on);
+    return c;
+  };
+  showRoadmap_ = check(tr("Roadmap (guards blue, connectors orange)"), "showRoadmap", true);
+  showPaths_ = check(tr("Path: raw (magenta), smoothed (green)"), "showPaths", true);
+  showModel_ = check(tr("Reduced model boxes"), "showReducedModel", true);
+  showUntuned_ = check(tr("Show the animation before tuning"), "showUntuned", false);
+  auto* show = new QGroupBox(tr("Show"));
+  auto* showLayout = new QVBoxLayout(show);
+  for (QCheckBox* c : {showRoadmap_, showPaths_, showModel_, showUntuned_}) showLayout->addWidget(c);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(params);
+  layout->addWidget(stages);
+  layout->addWidget(show);
+  layout->addStretch(1);
+
+  connect(learn_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::Learn); });
+  connect(plan_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::Plan); });
+  connect(animate_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::Animate); });
+  connect(tune_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::Tune); });
+  connect(cancel_, &QPushButton::clicked, this, &PlanningPanel::cancelRequested);
+  setState(-1, false, false);
+}
+
+void PlanningPanel::refreshPlanners() {
+  const QString current = planner_->currentData().toString();
+  planner_->clear();
+  planner_->addItem(tr("scene's"), QString());
+  for (const std::string& n : porter::planner::plannerNames())
+    planner_->addItem(QString::fromStdString(n), QString::fromStdString(n));
+  const int i = planner_->findData(current);
+  planner_->setCurrentIndex(i >= 0 ? i : 0);
+}
+
+porter::planner::PathPlanningOptions PlanningPanel::options() const {
+  porter::planner::PathPlanningOptions o;
+  o.planner = planner_->currentData().toString().toStdString();
+  o.seed = static_cast<std::uint64_t>(seed_->value());
+  o.shortcutIterations = shortcuts_->value();
+  o.plannerOptions.maxFailures = maxFailures_->value();
+  o.plannerOptions.maxNodes = maxNodes_->value();
+  o.plannerOptions.maxConnectDistance =
+      connectDistance_->value() > 0 ? connectDistance_->value() : std::numeric_limits<double>::infinity();
+  return o;
+}
+
+QPushButton* PlanningPanel::button(Stage s) const {
+  switch (s) {
+    case Stage::Learn: return learn_;
+    case Stage::Plan: return plan_;
+    case Stage::Animate: return animate_;
+    case Stage::Tune: return tune_;
+  }
+  return nullptr;
+}
+
+QLabel* PlanningPanel::timeLabel(Stage s) const {
+  switch (s) {
+    case Stage::Learn: return learnTime_;
+    case Stage::Plan: return planTime_;
+    case Stage::Animate: return animateTime_;
+    case Stage::Tune: return tuneTime_;
+  }
+  return nullptr;
+}
+
+void PlanningPanel::setState(int done, bool busy, bool scene) {
+  const bool idle = scene && !busy;
+  learn_->setEnabled(idle);
+  // Each stage needs the one before it done; a done stage can run again.
+  plan_->setEnabled(idle && done >= static_cast<int>(Stage::Learn));
+  animate_->setEnabled(idle && done >= static_cast<int>(Stage::Plan));
+  tune_->setEnabled(idle && done >= static_cast<int>(Stage::Animate));
+  cancel_->setEnabled(busy);
+  for (QWidget* w : std::initializer_list<QWidget*>{planner_, seed_, maxFailures_, maxNodes_, connectDistance_, shortcuts_})
+    w->setEnabled(!busy);
+}
+
+void PlanningPanel::setCounters(int nodes, int guards, int connectors, int edges, quint64 checks) {
+  counters_->setText(tr("%1 nodes (%2 guards, %3 connectors), %4 edges, %5 collision checks")
+                         .arg(nodes)
+                         .arg(guards)
+                         .arg(connectors)
+                         .arg(edges)
+                         .arg(checks));
+}
+
+void PlanningPanel::setStageTime(Stage s, double seconds, bool ok) {
+  QLabel* l = timeLabel(s);
+  l->setText(ok ? tr("%1 s").arg(seconds, 0, 'f', seconds < 10 ? 2 : 1) : tr("failed"));
+  l->setStyleSheet(ok ? QString() : QStringLiteral("color: #c01010"));
+}
+
+void PlanningPanel::clearTimes() {
+  for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune}) {
+    timeLabel(s)->setText(QStringLiteral("–"));
+    timeLabel(s)->setStyleSheet(QString());
+  }
+}
+
+}  // namespace porter::gui

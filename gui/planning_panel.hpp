@@ -1,0 +1,66 @@
+#pragma once
+// The Planning dock: planner, its parameters and seed; Build roadmap with progress, counters and Cancel; the
+// stage stepper Plan → Animate → Tune (each enabled once the one before is done, showing its time, rerunnable);
+// what the 3D view shows of stage I.
+#include <QWidget>
+
+#include "planner/path_planning.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace porter::gui {
+
+enum class Stage { Learn, Plan, Animate, Tune };
+
+class PlanningPanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit PlanningPanel(QWidget* parent = nullptr);
+
+  /// The options as set in the panel (the scene's own planner and seed when left at their defaults).
+  porter::planner::PathPlanningOptions options() const;
+  /// Refills the planner list (plugins may have registered more); keeps the choice when it still exists.
+  void refreshPlanners();
+
+  QPushButton* button(Stage s) const;
+  QPushButton* cancelButton() const { return cancel_; }
+  QProgressBar* progressBar() const { return progress_; }
+  QLabel* countersLabel() const { return counters_; }
+  QLabel* timeLabel(Stage s) const;
+  QCheckBox* showRoadmap() const { return showRoadmap_; }
+  QCheckBox* showPaths() const { return showPaths_; }
+  QCheckBox* showReducedModel() const { return showModel_; }
+  QCheckBox* showUntuned() const { return showUntuned_; }
+  QComboBox* plannerBox() const { return planner_; }
+  QSpinBox* seedBox() const { return seed_; }
+
+  /// Enables what can run: `done` is the last stage finished (-1: none), `busy` a job runs, `scene` one is open.
+  void setState(int done, bool busy, bool scene);
+  void setCounters(int nodes, int guards, int connectors, int edges, quint64 checks);
+  void setStageTime(Stage s, double seconds, bool ok);
+  void clearTimes();
+
+signals:
+  void runRequested(porter::gui::Stage stage);
+  void cancelRequested();
+
+private:
+  QComboBox* planner_;
+  QSpinBox *seed_, *maxFailures_, *maxNodes_, *shortcuts_;
+  QDoubleSpinBox* connectDistance_;
+  QPushButton *learn_, *plan_, *animate_, *tune_, *cancel_;
+  QProgressBar* progress_;
+  QLabel* counters_;
+  QLabel *learnTime_, *planTime_, *animateTime_, *tuneTime_;
+  QCheckBox *showRoadmap_, *showPaths_, *showModel_, *showUntuned_;
+};
+
+const char* stageName(Stage s);
+
+}  // namespace porter::gui
