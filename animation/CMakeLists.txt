@@ -15,6 +15,7 @@ add_library(porter_animation
   export/bvh_export.cpp
   ik/human_arm_ik.cpp
   ik/robot_arm_ik.cpp
+  ik/numeric_arm_ik.cpp
   motion/clip_analysis.cpp
   motion/retarget.cpp
   motion/gait_model.cpp

@@ -19,6 +19,9 @@ function(porter_add_plugin name)
 endfunction()
 
 if(PORTER_BUILD_PLUGINS)
+  porter_add_plugin(urdf_character urdf_character/urdf_character_plugin.cpp urdf_character/urdf_character.cpp)
+  target_link_libraries(urdf_character PRIVATE porter_core)
+
   find_package(ompl QUIET)
   if(OMPL_FOUND)
     porter_add_plugin(ompl_planners ompl_planners/ompl_planners.cpp ompl_planners/ompl_space.cpp)

@@ -12,12 +12,13 @@ add_executable(porter_unit_plugins
   test_plugin_loader.cpp
   test_ompl_planners.cpp
   test_ompl_import_planning.cpp
+  test_urdf_character.cpp
 )
-target_link_libraries(porter_unit_plugins PRIVATE porter_plugins GTest::gtest_main)
+target_link_libraries(porter_unit_plugins PRIVATE porter_plugins porter_animation GTest::gtest_main)
 target_compile_definitions(porter_unit_plugins PRIVATE PORTER_TEST_PLUGIN_DIR="${PORTER_TEST_PLUGIN_DIR}"
   PORTER_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins" PORTER_DATA_DIR="${PORTER_DATA_DIR}"
   PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_HAVE_OMPL=$<TARGET_EXISTS:ompl_planners>)
-add_dependencies(porter_unit_plugins test_wrong_version_plugin test_failing_plugin test_not_a_plugin)
+add_dependencies(porter_unit_plugins test_wrong_version_plugin test_failing_plugin test_not_a_plugin urdf_character)
 if(TARGET ompl_planners)
   add_dependencies(porter_unit_plugins ompl_planners)
 endif()
