@@ -18,8 +18,10 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// The library walked by a mannequin of another stature: every length scales (stride included, as walking
-/// speed scales with leg length at the same Froude number — to first order).
+}  // namespace
+
+// Every length scales (stride included, as walking speed scales with leg length at the same Froude number —
+// to first order).
 std::vector<Clip> scaledLibrary(const std::vector<Clip>& library, double ratio) {
   std::vector<Clip> out = library;
   if (std::abs(ratio - 1) < 1e-12) return out;
@@ -33,8 +35,6 @@ std::vector<Clip> scaledLibrary(const std::vector<Clip>& library, double ratio) 
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<Clip> loadLibrary(const std::string& dir) { return loadMotionLibrary(dir.empty() ? dataDir() + "/motions" : dir); }
 

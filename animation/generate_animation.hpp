@@ -30,6 +30,9 @@ struct GenerateReport {
 /// The motion library (BVH clips on the mannequin skeleton); empty `dir`: the built-in data/motions.
 std::vector<Clip> loadLibrary(const std::string& dir = "");
 
+/// The library walked by a mannequin `ratio` times the library's stature: every length scaled.
+std::vector<Clip> scaledLibrary(const std::vector<Clip>& library, double ratio);
+
 /// The full animation of `trajectory`'s frames for the scene of `system`.
 Animation generateAnimation(const planner::ReducedSystem& system, const planner::Trajectory& trajectory,
                             const std::vector<Clip>& library, GenerateReport& report);

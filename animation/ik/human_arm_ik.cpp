@@ -312,6 +312,37 @@ void HumanArmIK::intervals(Branch& b) const {
   }
 }
 
+bool HumanArmIK::anyFeasible(const Branch& b) const {
+  // The arcs of intervals(), longest first (a feasible set is usually one long arc), stopping at the first
+  // feasible midpoint.
+  std::array<double, 26> r;
+  std::vector<double> roots;
+  roots.reserve(24);
+  limitRoots(b.S0, b.Sc, b.Ss, lower_, upper_, roots);
+  limitRoots(b.W0, b.Wc, b.Ws, lower_ + 4, upper_ + 4, roots);
+  const int n = static_cast<int>(roots.size());
+  if (n < 2) return feasible(b, n == 0 ? 0.0 : roots[0] + kPi);
+  std::copy(roots.begin(), roots.end(), r.begin());
+  std::sort(r.begin(), r.begin() + n);
+  r[n] = r[0] + 2 * kPi;
+  std::array<std::pair<double, double>, 25> arcs;  // (length, midpoint)
+  for (int i = 0; i < n; ++i) arcs[i] = {r[i + 1] - r[i], (r[i] + r[i + 1]) / 2};
+  std::sort(arcs.begin(), arcs.begin() + n, [](const auto& x, const auto& y) { return x.first > y.first; });
+  for (int i = 0; i < n; ++i) {
+    if (arcs[i].first < kRootMerge) break;  // merged roots: no arc between them
+    if (feasible(b, arcs[i].second)) return true;
+  }
+  return false;
+}
+
+bool HumanArmIK::reachable(const Pose& shoulderFrame, const Pose& target) const {
+  Target t;
+  if (!prepare(shoulderFrame, target, previousAngles(VecX(), IkOptions()), t)) return false;
+  for (int i = 0; i < t.numBranches; ++i)
+    if (anyFeasible(t.branches[i])) return true;
+  return false;
+}
+
 bool HumanArmIK::anglesAt(const Branch& b, double phi, const VecX& previous, VecX& arm) const {
   const double c = std::cos(phi), s = std::sin(phi);
   Vec3 as, aw;

@@ -60,6 +60,10 @@ public:
   IkResult solveWithSwivel(const Pose& shoulderFrame, const Pose& target, double phi, VecX& arm,
                            const IkOptions& opt = {}) const;
 
+  /// True when some elbow branch has a swivel within every limit, which is what solveArm needs to succeed.
+  /// Cheaper than solveArm (stops at the first feasible arc; no comfort choice, no angles): for planning tests.
+  bool reachable(const Pose& shoulderFrame, const Pose& target) const;
+
   /// Feasible swivel intervals of every elbow branch within limits (empty: out of reach or infeasible).
   std::vector<SwivelInterval> swivelIntervals(const Pose& shoulderFrame, const Pose& target) const;
 
@@ -81,6 +85,7 @@ private:
   VecX previousAngles(const VecX& arm, const IkOptions& opt) const;
   bool prepare(const Pose& shoulderFrame, const Pose& target, const VecX& arm, Target& t) const;
   void intervals(Branch& b) const;
+  bool anyFeasible(const Branch& b) const;
   bool feasible(const Branch& b, double phi) const;
   bool anglesAt(const Branch& b, double phi, const VecX& previous, VecX& arm) const;
   Mat3 localFrame(double elbow) const;

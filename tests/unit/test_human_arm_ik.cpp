@@ -170,6 +170,31 @@ TEST(HumanArmIK, EveryAnswerIsRightOrRefused) {
   EXPECT_GT(limits, 0);
 }
 
+TEST(HumanArmIK, ReachableAgreesWithSolve) {
+  // The planner's cheap test (stops at the first feasible swivel arc) says yes exactly when the full solve
+  // succeeds, on targets of which many break a limit or are out of reach.
+  const Character& c = mannequin();
+  const Model& m = c.model;
+  for (const Arm& arm : c.arms) {
+    const HumanArmIK ik(m, arm);
+    const Pose sf = ik.shoulderFrame(m, c.rest, Pose::Identity());
+    Rng rng(arm.name == "left" ? 41 : 42);
+    int yes = 0, no = 0;
+    for (int i = 0; i < 5000; ++i) {
+      Pose target = Pose::Identity();
+      target.linear() = rng.uniformRotation().toRotationMatrix();
+      const Vec3 dir(rng.normal(), rng.normal(), rng.normal());
+      target.translation() = sf * (rng.uniform(0.5 * ik.minWristDistance(), 1.1 * ik.maxWristDistance()) * dir.normalized());
+      VecX armAngles;
+      const bool solved = ik.solveArm(sf, target, armAngles).ok();
+      ASSERT_EQ(ik.reachable(sf, target), solved) << arm.name << " target " << i;
+      (solved ? yes : no) += 1;
+    }
+    EXPECT_GT(yes, 200) << arm.name;
+    EXPECT_GT(no, 500) << arm.name;
+  }
+}
+
 TEST(HumanArmIK, SwivelParameterisesTheSolutions) {
   // The swivel of a configuration, fed back, gives back that configuration (the closed form is exact for
   // every phi, not just the chosen one).

@@ -1,0 +1,175 @@
+#include "animation/grasp_feasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "animation/generate_animation.hpp"
+#include "animation/ik/human_arm_ik.hpp"
+#include "animation/ik/robot_arm_ik.hpp"
+#include "animation/locomotion/locomotion_controller.hpp"
+#include "core/error.hpp"
+
+namespace porter::animation {
+
+namespace {
+
+/// The model with the arm's joint limits narrowed by `margin` on each side (limits closer than 2 margin are
+/// left as they are): the IK test then leaves slack to the real limits.
+Model narrowedArm(const Model& m, const Arm& arm, double margin) {
+  ModelBuilder b(m.name());
+  for (int j = 0; j < m.numJoints(); ++j) {
+    Joint J = m.joint(j);
+    if (std::find(arm.joints.begin(), arm.joints.end(), j) != arm.joints.end()) {
+      for (int k = 0; k < J.nq; ++k) {
+        if (!std::isfinite(J.lower[k]) || !std::isfinite(J.upper[k]) || J.upper[k] - J.lower[k] <= 2 * margin)
+          continue;
+        J.lower[k] += margin;
+        J.upper[k] -= margin;
+      }
+    }
+    b.addJoint(J, m.body(j));
+  }
+  for (const Frame& f : m.frames()) b.addFrame(f);
+  return std::move(b).build();
+}
+
+double poseDistance(const Pose& a, const Pose& b) {
+  return (a.translation() - b.translation()).norm() +
+         magic::kGraspRotationWeight * logSO3(a.linear().transpose() * b.linear()).norm();
+}
+
+/// Farthest-point selection: the pose farthest from the mean first, then repeatedly the one farthest from those
+/// kept, until every pose lies within `tolerance` of a kept one. The extremes of the gait come first, and they
+/// are the postures where a grasp at the edge of the reachable set fails.
+std::vector<Pose> spanningPostures(const std::vector<Pose>& all, double tolerance) {
+  std::vector<Pose> kept;
+  if (all.empty()) return kept;
+  Vec3 mean = Vec3::Zero();
+  for (const Pose& p : all) mean += p.translation();
+  mean /= static_cast<double>(all.size());
+  std::size_t first = 0;
+  for (std::size_t i = 1; i < all.size(); ++i)
+    if ((all[i].translation() - mean).norm() > (all[first].translation() - mean).norm()) first = i;
+  kept.push_back(all[first]);
+  std::vector<double> gap(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) gap[i] = poseDistance(all[i], kept.back());
+  for (;;) {
+    const std::size_t far = static_cast<std::size_t>(std::max_element(gap.begin(), gap.end()) - gap.begin());
+    if (gap[far] <= tolerance) return kept;
+    kept.push_back(all[far]);
+    for (std::size_t i = 0; i < all.size(); ++i) gap[i] = std::min(gap[i], poseDistance(all[i], kept.back()));
+  }
+}
+
+}  // namespace
+
+struct GraspFeasibility::Check {
+  int character = -1;
+  Pose grasp;                    // grasp frame in the object frame
+  Model model;                   // the character, arm limits narrowed (mannequins)
+  std::unique_ptr<HumanArmIK> human;
+  std::unique_ptr<RobotArmIK> robot;
+  std::vector<Pose> shoulders;   // mannequin: shoulder joint frame in the planar base frame, per kept posture
+  Pose armBase;                  // robot: joint 1's frame in the planar base frame
+  VecX near;                     // robot: rest arm angles (solveAll's tie-break only)
+};
+
+GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& library,
+                                   const GraspFeasibilityOptions& options)
+    : objectDofs_(scene.object.keepHorizontal ? 4 : 6),
+      dofs_(reducedDofs(scene)),
+      horizontal_(scene.object.keepHorizontal) {
+  if (options.phases < 1) throw Error("GraspFeasibility: phases must be at least 1");
+  const std::vector<Clip> lib = library.empty() ? loadLibrary() : library;
+  // Per mannequin, the shoulder frames of every clip at every sampled phase, reduced to the distinct ones.
+  std::vector<std::unique_ptr<LocomotionController>> controllers(scene.characters.size());
+  for (const Grasp& g : scene.object.grasps) {
+    const int c = characterIndex(scene, g.character);
+    if (c < 0 || !scene.characters[c].character)
+      throw Error("GraspFeasibility: grasp of '" + g.character + "': no such character (assets loaded?)");
+    const Character& ch = *scene.characters[c].character;
+    const Arm* arm = findArm(ch, g.arm);
+    if (!arm) throw Error("GraspFeasibility: character '" + g.character + "' has no arm '" + g.arm + "'");
+    auto check = std::make_unique<Check>();
+    check->character = c;
+    check->grasp = g.frame;
+    if (ch.kind == CharacterKind::Mannequin) {
+      check->model = narrowedArm(ch.model, *arm, options.limitMargin);
+      check->human = std::make_unique<HumanArmIK>(check->model, *arm);
+      if (!controllers[c])
+        controllers[c] = std::make_unique<LocomotionController>(
+            ch, scaledLibrary(lib, ch.height / magic::kLibraryStature));
+      const LocomotionController& lc = *controllers[c];
+      std::vector<Pose> all;
+      for (int i = 0; i < static_cast<int>(lc.clips().size()); ++i) {
+        const int phases = lc.clips()[i].standing ? 1 : options.phases;
+        for (int k = 0; k < phases; ++k)
+          all.push_back(check->human->shoulderFrame(
+              ch.model, lc.clipPose(i, static_cast<double>(k) / phases, Vec3::Zero()), Pose::Identity()));
+      }
+      check->shoulders = spanningPostures(all, options.postureTolerance);
+    } else {
+      check->robot = std::make_unique<RobotArmIK>(ch.model, *arm);
+      VecX q = ch.rest;
+      q.segment<3>(ch.model.joint(0).idxQ).setZero();
+      check->armBase = check->robot->armBase(ch.model, q, Pose::Identity());
+      check->near.resize(6);
+      for (int k = 0; k < 6; ++k) check->near[k] = ch.rest[ch.model.joint(arm->joints[k]).idxQ];
+    }
+    checks_.push_back(std::move(check));
+  }
+}
+
+GraspFeasibility::~GraspFeasibility() = default;
+
+int GraspFeasibility::postures(int grasp) const {
+  const Check& c = *checks_.at(grasp);
+  return c.human ? static_cast<int>(c.shoulders.size()) : 1;
+}
+
+bool GraspFeasibility::closes(const Check& c, const Pose& object, const Vec3& base, int posture) const {
+  const Pose target = basePose(base).inverse() * object * c.grasp;  // in the planar base frame
+  if (c.robot) return !c.robot->solveAll(c.armBase, target, c.near).empty();
+  return c.human->reachable(c.shoulders[posture], target);
+}
+
+namespace {
+
+Pose objectOf(const VecX& q, bool horizontal) {
+  ObjectConfig o;
+  o.position = q.head<3>();
+  if (horizontal) o.yaw = q[3];
+  else o.roll = q[3], o.pitch = q[4], o.yaw = q[5];
+  return objectPose(o);
+}
+
+}  // namespace
+
+bool GraspFeasibility::operator()(const VecX& q) const { return failures(q, true) == 0; }
+
+int GraspFeasibility::failures(const VecX& q) const { return failures(q, false); }
+
+int GraspFeasibility::failures(const VecX& q, bool firstOnly) const {
+  if (q.size() != dofs_)
+    throw Error("GraspFeasibility: configuration of size " + std::to_string(q.size()) + ", expected " +
+                std::to_string(dofs_));
+  const Pose object = objectOf(q, horizontal_);
+  int n = 0;
+  for (int g = 0; g < static_cast<int>(checks_.size()); ++g) {
+    const Vec3 base = q.segment<3>(objectDofs_ + 3 * checks_[g]->character);
+    for (int p = 0; p < postures(g); ++p) {
+      if (closes(*checks_[g], object, base, p)) continue;
+      if (firstOnly) return 1;
+      ++n;
+    }
+  }
+  return n;
+}
+
+planner::ConfigurationFilter makeGraspFeasibilityFilter(const Scene& scene, const std::vector<Clip>& library,
+                                                        const GraspFeasibilityOptions& options) {
+  auto test = std::make_shared<const GraspFeasibility>(scene, library, options);
+  return [test](const VecX& q) { return (*test)(q); };
+}
+
+}  // namespace porter::animation

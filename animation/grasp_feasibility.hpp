@@ -1,0 +1,65 @@
+#pragma once
+// Stage I asking stage II's arms (§4.3, §5.2): the shells and cones of the reachable cooperative space admit
+// object placements that no arm posture reaches within its joint limits, and GENERATEANIMATION then cannot
+// close the loop. This test keeps a reduced configuration only when the analytic IK of every arm (Tolani's
+// 7-DOF arm for mannequins, the 6R arm for robots) reaches its grasp frame, for a set of walking postures of
+// each mannequin taken from the motion library (the pelvis bob, sway and trunk of every clip over its gait
+// cycle) and with the arm's joint limits narrowed by a margin, so that the blended animation closes too.
+// It is installed into the planner through planner::ConfigurationFilter; the planner knows nothing of arms.
+#include <memory>
+#include <vector>
+
+#include "animation/motion/bvh.hpp"
+#include "planner/reduced_space.hpp"
+
+namespace porter::animation {
+
+namespace magic {
+/// rad: every arm joint limit is narrowed by this on each side for the test (a solution then has slack for
+/// the postures between the sampled ones).
+constexpr double kGraspLimitMargin = 0.05;
+/// Gait phases sampled per clip for the posture set.
+constexpr int kGraspPhases = 8;
+/// m: walking postures whose shoulder frames lie within this of one kept already are not kept (rotations
+/// count as this many metres per radian, kGraspRotationWeight).
+constexpr double kGraspPostureTolerance = 0.05;
+constexpr double kGraspRotationWeight = 0.3;
+}  // namespace magic
+
+struct GraspFeasibilityOptions {
+  double limitMargin = magic::kGraspLimitMargin;   ///< rad
+  int phases = magic::kGraspPhases;
+  double postureTolerance = magic::kGraspPostureTolerance;  ///< m
+};
+
+class GraspFeasibility {
+public:
+  /// scene: with assets loaded. library: the mannequins' motion library (on the 1.75 m mannequin, scaled to
+  /// each stature as GENERATEANIMATION does); empty: the built-in one.
+  explicit GraspFeasibility(const Scene& scene, const std::vector<Clip>& library = {},
+                            const GraspFeasibilityOptions& options = {});
+  ~GraspFeasibility();
+
+  /// True when every grasp closes by IK from every kept posture of its character (reduced configuration of
+  /// the scene, size reducedDofs(scene)). Thread-safe.
+  bool operator()(const VecX& reduced) const;
+  /// Number of (grasp, posture) pairs that fail; 0 exactly when operator() is true.
+  int failures(const VecX& reduced) const;
+  /// Postures kept for grasp g (1 for robots).
+  int postures(int grasp) const;
+
+private:
+  struct Check;
+  bool closes(const Check& c, const Pose& object, const Vec3& base, int posture) const;
+  int failures(const VecX& reduced, bool firstOnly) const;
+  std::vector<std::unique_ptr<Check>> checks_;  // one per grasp, in scene.object.grasps order
+  int objectDofs_ = 4, dofs_ = 0;
+  bool horizontal_ = true;
+};
+
+/// The test above as a planner filter (shares one GraspFeasibility among copies); install it with
+/// PathPlanningOptions::configurationFilter before constructing PathPlanning.
+planner::ConfigurationFilter makeGraspFeasibilityFilter(const Scene& scene, const std::vector<Clip>& library = {},
+                                                        const GraspFeasibilityOptions& options = {});
+
+}  // namespace porter::animation
