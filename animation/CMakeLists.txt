@@ -9,6 +9,7 @@ add_library(porter_animation
   tuning/grasp_loops.cpp
   tuning/adaptability_tuning.cpp
   tuning/grasp_tuning.cpp
+  pipeline.cpp
   generate_animation.cpp
   grasp_feasibility.cpp
   motion/bvh.cpp

@@ -19,7 +19,7 @@ struct PipelineOptions {
   planner::PathPlanningOptions planning;
   double fps = 0;            ///< 0: the scene's frame rate
   std::string motions;       ///< motion library folder; empty: the built-in one
-  int ntry = 5;              ///< replanning attempts after a tuning failure (Algorithm 3)
+  int ntry = -1;             ///< replanning attempts after a tuning failure (Algorithm 3); < 0: the scene's
   TuningOptions tuning;
 };
 
@@ -40,6 +40,8 @@ public:
   void learn(const planner::StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
   /// COMPUTEPATH and SAMPLING. False with reason() when there is no path.
   bool plan(const planner::StopFn& stop = nullptr);
+  /// SAMPLING again at another frame rate, keeping the path (the paper times each scene at two rates).
+  bool resample(double fps);
   /// GENERATEANIMATION on the current trajectory.
   bool animate();
   /// Finds the residual collisions of the animation, then TUNING. False with reason() when a block stays.
@@ -80,6 +82,7 @@ private:
   PipelineStage stage_ = PipelineStage::None;
   std::string reason_;
   int retries_ = 0;
+  int ntry() const { return options_.ntry >= 0 ? options_.ntry : scene_.parameters.ntry; }
 };
 
 }  // namespace porter::animation

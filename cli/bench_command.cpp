@@ -12,8 +12,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "core/scene_json.hpp"
-#include "animation/generate_animation.hpp"
-#include "planner/path_planning.hpp"
+#include "animation/pipeline.hpp"
 
 namespace porter::cli {
 
@@ -50,6 +49,67 @@ std::string sceneFile(const std::string& s) {
   return dataDir() + "/scenes/" + s + ".json";
 }
 
+/// 1/100 of the paper's learning plus total (Tables II–V), the goal of issue "Stage III and the whole pipeline".
+double targetSeconds(const std::string& scene) {
+  if (scene == "office") return 0.055;
+  if (scene == "factory") return 0.470;
+  if (scene == "columns") return 0.220;
+  if (scene == "living_room") return 0.075;
+  return 0;
+}
+
+struct Row {
+  Stat frames, learn, path, traj, loco, manip, residual, total, nodes, checks, before, after, retries, animRate;
+  int ok = 0;
+};
+
+void addRun(Row& row, animation::Pipeline& pipe, bool ok, int characters) {
+  const animation::PipelineTimes& t = pipe.times();
+  row.ok += ok;
+  row.learn.add(t.learn);
+  row.nodes.add(pipe.planning().roadmap().numNodes());
+  row.checks.add(static_cast<double>(pipe.planning().collisionChecks()));
+  if (pipe.stage() < animation::PipelineStage::Animated) return;
+  const double frames = static_cast<double>(pipe.planning().trajectory().frames.size());
+  row.frames.add(frames);
+  row.path.add(t.path);
+  row.traj.add(t.trajectory);
+  row.loco.add(t.locomotion);
+  row.manip.add(t.manipulation);
+  row.residual.add(t.residual);
+  row.total.add(t.learn + t.path + t.trajectory + t.locomotion + t.manipulation + t.residual);
+  row.before.add(pipe.residualBefore().collidingFrames);
+  row.after.add(pipe.residualAfter().collidingFrames);
+  row.retries.add(pipe.retries());
+  if (t.locomotion + t.manipulation > 0) row.animRate.add(frames * characters / (t.locomotion + t.manipulation));
+}
+
+/// The stage that takes the most of the median total, and its share.
+std::string slowest(const Row& r) {
+  const std::pair<const char*, double> parts[] = {{"learn", r.learn.median()},        {"path", r.path.median()},
+                                                  {"trajectory", r.traj.median()},    {"locomotion", r.loco.median()},
+                                                  {"manipulation", r.manip.median()}, {"residual", r.residual.median()}};
+  double sum = 0;
+  const std::pair<const char*, double>* best = &parts[0];
+  for (const auto& p : parts) {
+    sum += p.second;
+    if (p.second > best->second) best = &p;
+  }
+  std::ostringstream o;
+  o << best->first << " " << std::fixed << std::setprecision(0) << (sum > 0 ? 100 * best->second / sum : 0) << " %";
+  return o.str();
+}
+
+nlohmann::json rowJson(const Row& r) {
+  return {{"success", r.ok},           {"frames", r.frames.json()},     {"learn_s", r.learn.json()},
+          {"path_s", r.path.json()},   {"trajectory_s", r.traj.json()}, {"locomotion_s", r.loco.json()},
+          {"manipulation_s", r.manip.json()}, {"residual_collisions_s", r.residual.json()},
+          {"total_s", r.total.json()}, {"nodes", r.nodes.json()},       {"collision_checks", r.checks.json()},
+          {"colliding_frames_before", r.before.json()}, {"colliding_frames_after", r.after.json()},
+          {"retries", r.retries.json()}, {"animation_frames_per_s_per_character", r.animRate.json()},
+          {"slowest_stage", slowest(r)}};
+}
+
 }  // namespace
 
 int runBench(const std::vector<std::string>& args) {
@@ -64,52 +124,54 @@ int runBench(const std::vector<std::string>& args) {
   if (planners.empty()) planners = {"visprm"};
 
   nlohmann::json all = nlohmann::json::array();
-  const std::vector<animation::Clip> library = animation::loadLibrary();
-  std::cout << "| scene | planner | success | frames | learn ms | I. path ms | I. trajectory ms | II. locomotion ms | "
-               "II. manipulation ms | nodes | collision checks | µs per check |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| scene | planner | ok | fps | No. frames | learn ms | I. path ms | I. trajectory ms | II. locomotion ms | "
+               "II. manipulation ms | III. residual ms | total ms | target ms | slowest | nodes | collision checks | "
+               "colliding frames before → after | animation frames/s/character |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : scenes) {
     const Scene scene = loadScene(sceneFile(name));
     for (const std::string& pl : planners) {
-      Stat learn, query, traj, nodes, checks, perCheck, loco, manip, frames;
-      int ok = 0;
+      // The paper times each scene at its frame rate and at double it (Tables II–V).
+      Row rows[2];
+      const double fps[2] = {scene.parameters.fps, 2 * scene.parameters.fps};
       for (long r = 0; r < runs; ++r) {
-        planner::PathPlanningOptions po;
-        po.planner = pl;
-        po.seed = static_cast<std::uint64_t>(r + 1);
-        planner::PathPlanning plan(scene, po);
-        plan.learn();
-        const bool found = plan.computePath();
-        if (found) {
-          plan.sample();
-          animation::GenerateReport gr;
-          animation::generateAnimation(plan.space().system(), plan.trajectory(), library, gr);
-          loco.add(gr.locomotionSeconds);
-          manip.add(gr.manipulationSeconds);
-          frames.add(static_cast<double>(plan.trajectory().frames.size()));
+        animation::PipelineOptions po;
+        po.planning.planner = pl;
+        po.planning.seed = static_cast<std::uint64_t>(r + 1);
+        po.fps = fps[0];
+        animation::Pipeline pipe(scene, po);
+        const bool ok = pipe.run();
+        addRun(rows[0], pipe, ok, static_cast<int>(scene.characters.size()));
+        if (pipe.stage() >= animation::PipelineStage::Animated) {
+          // Same path, twice the frames: SAMPLING, GENERATEANIMATION and TUNING again.
+          pipe.resample(fps[1]);
+          pipe.animate();
+          const bool ok2 = pipe.tune();
+          addRun(rows[1], pipe, ok2, static_cast<int>(scene.characters.size()));
         }
-        ok += found;
-        learn.add(plan.times().learn);
-        query.add(plan.times().path);
-        traj.add(plan.times().trajectory);
-        nodes.add(plan.roadmap().numNodes());
-        checks.add(static_cast<double>(plan.collisionChecks()));
-        const double t = plan.times().learn + plan.times().path + plan.times().trajectory;
-        perCheck.add(plan.collisionChecks() ? 1e6 * t / plan.collisionChecks() : 0);
       }
-      std::cout << "| " << scene.name << " | " << pl << " | " << ok << "/" << runs << " | " << num(frames) << " | "
-                << ms(learn) << " | " << ms(query) << " | " << ms(traj) << " | " << ms(loco) << " | " << ms(manip) << " | "
-                << num(nodes) << " | " << num(checks) << " | "
-                << std::fixed << std::setprecision(2) << perCheck.median() << " |\n";
-      all.push_back({{"scene", scene.name}, {"planner", pl}, {"runs", runs}, {"success", ok},
-                     {"frames", frames.json()}, {"learn_s", learn.json()}, {"query_s", query.json()},
-                     {"trajectory_s", traj.json()}, {"locomotion_s", loco.json()}, {"manipulation_s", manip.json()},
-                     {"nodes", nodes.json()}, {"collision_checks", checks.json()},
-                     {"us_per_check", perCheck.json()}});
+      for (int i = 0; i < 2; ++i) {
+        const Row& row = rows[i];
+        const double target = targetSeconds(scene.name);
+        std::cout << "| " << scene.name << " | " << pl << " | " << row.ok << "/" << runs << " | " << fps[i] << " | "
+                  << num(row.frames) << " | " << ms(row.learn) << " | " << ms(row.path) << " | " << ms(row.traj)
+                  << " | " << ms(row.loco) << " | " << ms(row.manip) << " | " << ms(row.residual) << " | "
+                  << ms(row.total) << " | " << (target > 0 ? std::to_string(static_cast<int>(target * 1e3)) : "–")
+                  << " | " << slowest(row) << " | " << num(row.nodes) << " | " << num(row.checks) << " | "
+                  << num(row.before) << " → " << num(row.after) << " | " << num(row.animRate) << " |\n";
+        nlohmann::json j = rowJson(row);
+        j["scene"] = scene.name;
+        j["planner"] = pl;
+        j["runs"] = runs;
+        j["fps"] = fps[i];
+        if (targetSeconds(scene.name) > 0) j["target_total_s"] = targetSeconds(scene.name);
+        all.push_back(j);
+      }
     }
   }
   std::ofstream(jsonOut) << all.dump(1) << "\n";
-  std::cout << "\nmedian (min–max) over " << runs << " runs with seeds 1.." << runs << "; wrote " << jsonOut << "\n";
+  std::cout << "\nmedian (min–max) over " << runs << " runs with seeds 1.." << runs
+            << "; total = learn + I + II + III of the successful runs; wrote " << jsonOut << "\n";
   return 0;
 }
 

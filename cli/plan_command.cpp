@@ -1,4 +1,4 @@
-// porter plan SCENE [--stage plan] [--seed N] [--planner NAME] [--roadmap FILE] [--out DIR] [--fps F]
+// porter plan SCENE [--stage plan|animate|tune] ...: Algorithm 3 from the command line; tune (all stages) is the default.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,8 +10,7 @@
 #include "core/scene_json.hpp"
 #include "animation/export/bvh_export.hpp"
 #include "animation/export/gltf_export.hpp"
-#include "animation/generate_animation.hpp"
-#include "planner/path_planning.hpp"
+#include "animation/pipeline.hpp"
 
 namespace porter::cli {
 
@@ -28,37 +27,48 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
 }  // namespace
 
 int runPlan(const std::vector<std::string>& args) {
-  Options o(args, "porter plan SCENE [--stage plan|animate] [--seed N] [--planner NAME] [--roadmap FILE] [--out DIR] [--fps F] [--motions DIR]");
+  Options o(args, "porter plan SCENE [--stage plan|animate|tune] [--seed N] [--planner NAME] [--roadmap FILE] "
+                  "[--out DIR] [--fps F] [--motions DIR] [--ntry N]");
   const std::string file = o.positional("SCENE");
-  const std::string stage = o.value("--stage", "plan");
+  const std::string stage = o.value("--stage", "tune");
   const std::string out = o.value("--out", "porter-out");
-  planner::PathPlanningOptions po;
-  po.planner = o.value("--planner", "");
-  po.seed = static_cast<std::uint64_t>(o.integer("--seed", 0));
-  po.roadmapFile = o.value("--roadmap", "");
-  const double fps = o.number("--fps", 0);
-  const std::string motions = o.value("--motions", "");
+  animation::PipelineOptions po;
+  po.planning.planner = o.value("--planner", "");
+  po.planning.seed = static_cast<std::uint64_t>(o.integer("--seed", 0));
+  po.planning.roadmapFile = o.value("--roadmap", "");
+  po.fps = o.number("--fps", 0);
+  po.motions = o.value("--motions", "");
+  po.ntry = static_cast<int>(o.integer("--ntry", -1));  // default: the scene's
   o.finish();
-  if (stage != "plan" && stage != "animate")
-    throw Error("--stage " + stage + " is not available yet (known: plan, animate)");
+  if (stage != "plan" && stage != "animate" && stage != "tune")
+    throw Error("--stage " + stage + " is not a stage (known: plan, animate, tune; tune runs all three)");
+  if (po.fps < 0) throw Error("--fps must be positive");
 
   const Scene scene = loadScene(file);
-  planner::PathPlanning plan(scene, po);
-  plan.learn();
-  const bool ok = plan.computePath();
-  if (ok) plan.sample(fps);
+  animation::Pipeline pipe(scene, po);
+  bool ok = false;
+  if (stage == "tune") {
+    ok = pipe.run();
+  } else {
+    pipe.learn();
+    ok = pipe.plan() && (stage == "plan" || pipe.animate());
+  }
+  planner::PathPlanning& plan = pipe.planning();
+  const bool planned = pipe.stage() >= animation::PipelineStage::Planned;
+  const bool animated = pipe.stage() >= animation::PipelineStage::Animated;
 
   std::filesystem::create_directories(out);
   const planner::Roadmap& rm = plan.roadmap();
   nlohmann::json report;
   report["scene"] = scene.name;
+  report["stage"] = stage;
   report["success"] = ok;
-  if (!ok) report["reason"] = plan.reason();
+  if (!ok) report["reason"] = pipe.reason();
   report["seed"] = plan.seed();
   report["planner"] = plan.plannerName();
-  report["frames"] = ok ? plan.trajectory().frames.size() : 0;
-  report["fps"] = ok ? plan.trajectory().fps : (fps > 0 ? fps : scene.parameters.fps);
-  report["duration_s"] = ok ? plan.trajectory().duration : 0.0;
+  report["frames"] = planned ? plan.trajectory().frames.size() : 0;
+  report["fps"] = planned ? plan.trajectory().fps : (po.fps > 0 ? po.fps : scene.parameters.fps);
+  report["duration_s"] = planned ? plan.trajectory().duration : 0.0;
   report["collision_checks"] = plan.collisionChecks();
   report["roadmap"] = {{"nodes", rm.count(planner::NodeKind::Guard) + rm.count(planner::NodeKind::Connector) +
                                     rm.count(planner::NodeKind::Guide)},
@@ -67,30 +77,46 @@ int runPlan(const std::vector<std::string>& args) {
                        {"guide_nodes", rm.count(planner::NodeKind::Guide)},
                        {"edges", rm.numEdges()},
                        {"loaded", plan.roadmapLoaded()}};
-  report["stages"] = {{"learn", {{"seconds", plan.times().learn}}},
-                      {"path", {{"seconds", plan.times().path}}},
-                      {"trajectory", {{"seconds", plan.times().trajectory}}}};
+  const animation::PipelineTimes& t = pipe.times();
+  report["stages"] = {{"learn", {{"seconds", t.learn}}},
+                      {"path", {{"seconds", t.path}}},
+                      {"trajectory", {{"seconds", t.trajectory}}}};
   report["reduced_dofs"] = plan.space().dimension();
   std::vector<std::string> exported;
-  if (ok && stage == "animate") {
-    // Stage II: GENERATEANIMATION, then the exports.
-    const std::vector<animation::Clip> library = animation::loadLibrary(motions);
-    animation::GenerateReport gr;
-    const animation::Animation anim = animation::generateAnimation(plan.space().system(), plan.trajectory(), library, gr);
-    report["stages"]["locomotion"] = {{"seconds", gr.locomotionSeconds}};
-    report["stages"]["manipulation"] = {{"seconds", gr.manipulationSeconds}};
+  if (animated) {
+    const animation::GenerateReport& gr = pipe.generateReport();
+    report["stages"]["locomotion"] = {{"seconds", t.locomotion}};
+    report["stages"]["manipulation"] = {{"seconds", t.manipulation}};
     report["closure_error_max_m"] = gr.closureErrorMax;
     report["closure_angle_max_rad"] = gr.closureAngleMax;
     report["ik_failures"] = gr.ikFailures;
     report["foot_sliding_m_per_step"] = gr.footSlidingPerStep;
     report["outside_motion_hull_fraction"] = gr.outsideHullFraction;
+  }
+  if (stage == "tune" && animated) {
+    const animation::TuningReport& tr = pipe.tuningReport();
+    report["stages"]["residual_collisions"] = {{"seconds", t.residual}};
+    report["residual_collisions"] = {{"before", pipe.residualBefore().collidingFrames},
+                                     {"after", pipe.residualAfter().collidingFrames},
+                                     {"tuned_frames", tr.tunedFrames},
+                                     {"blocks", pipe.residualBefore().blocks.size()},
+                                     {"blocks_tuned", tr.blocksTuned},
+                                     {"blocks_failed", tr.blocksFailed},
+                                     {"collision_checks", tr.collisionChecks}};
+    report["retries"] = pipe.retries();
+  }
+  report["stages"]["total"] = {{"seconds", stage == "tune" ? t.total
+                                                          : t.learn + t.path + t.trajectory + t.locomotion + t.manipulation}};
+  // The exports follow the last stage that ran: the tuned animation on success, the untuned one otherwise.
+  if (animated) {
+    const animation::Animation& anim = pipe.animation();
     animation::exportGltf(scene, anim, out + "/animation.glb");
     exported.push_back(out + "/animation.glb");
     for (const std::string& f : animation::exportBvh(scene, anim, out)) exported.push_back(f);
     report["exports"] = exported;
   }
   writeJson(out + "/report.json", report);
-  if (ok) {
+  if (planned) {
     nlohmann::json path;
     path["scene"] = scene.name;
     path["layout"] = scene.object.keepHorizontal ? "object x y z yaw, then x y theta per character"
@@ -106,12 +132,16 @@ int runPlan(const std::vector<std::string>& args) {
     writeJson(out + "/path.json", path);
   }
   if (!ok) {
-    std::cerr << "porter plan: no path for " << scene.name << ": " << plan.reason() << "\n";
+    std::cerr << "porter plan: " << scene.name << " failed: " << pipe.reason() << " (wrote " << out
+              << "/report.json)\n";
     return 4;
   }
-  std::cout << scene.name << ": path found, " << plan.trajectory().frames.size() << " frames ("
-            << plan.trajectory().duration << " s), roadmap " << rm.numNodes() << " nodes, "
-            << plan.collisionChecks() << " collision checks; wrote " << out << "/report.json and path.json";
+  std::cout << scene.name << ": " << plan.trajectory().frames.size() << " frames (" << plan.trajectory().duration
+            << " s), roadmap " << rm.numNodes() << " nodes, " << plan.collisionChecks() << " collision checks";
+  if (stage == "tune")
+    std::cout << ", residual collisions " << pipe.residualBefore().collidingFrames << " frames before tuning, "
+              << pipe.residualAfter().collidingFrames << " after, " << pipe.retries() << " retries";
+  std::cout << "; wrote " << out << "/report.json and path.json";
   for (const std::string& f : exported) std::cout << ", " << f;
   std::cout << "\n";
   return 0;

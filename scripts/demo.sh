@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, then run Porter on the default scene (office): describe it,
-# plan and animate it (stages I and II), and open the studio on it — or, with no display, write the outputs and say where they are.
+# plan, animate and tune it (stages I, II and III, Algorithm 3), and open the studio on it — or, with no display, write the outputs and say where they are.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -9,7 +9,7 @@ bash scripts/build.sh
 scene="${1:-data/scenes/office.json}"
 out="${2:-out/$(basename "$scene" .json)}"
 ./build/cli/porter info "$scene"
-./build/cli/porter plan "$scene" --stage animate --out "$out"
+./build/cli/porter plan "$scene" --out "$out"
 if [ -n "${DISPLAY:-}" ] && [ -x build/gui/porter-studio ]; then
   exec ./build/gui/porter-studio "$scene"
 fi

@@ -4,6 +4,7 @@ add_executable(porter_integration_tests
   test_cli_info.cpp
   test_cli_plan.cpp
   test_stage_plan.cpp
+  test_pipeline.cpp
 )
 target_link_libraries(porter_integration_tests PRIVATE porter_planner GTest::gtest_main)
 target_compile_definitions(porter_integration_tests PRIVATE

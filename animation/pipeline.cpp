@@ -1,0 +1,139 @@
+#include "animation/pipeline.hpp"
+
+#include <chrono>
+
+namespace porter::animation {
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Pipeline::Pipeline(const Scene& scene, PipelineOptions options)
+    : scene_(scene),
+      options_(std::move(options)),
+      planning_(std::make_unique<planner::PathPlanning>(scene, options_.planning)) {}
+
+Pipeline::~Pipeline() = default;
+
+void Pipeline::learn(const planner::StopFn& stop, const std::function<void(double)>& progress) {
+  planning_->learn(stop, progress);
+  times_.learn = planning_->times().learn;
+  stage_ = PipelineStage::Learned;
+  times_.total = times_.learn;
+}
+
+bool Pipeline::plan(const planner::StopFn& stop) {
+  if (stage_ == PipelineStage::None) learn(stop);
+  if (!planning_->computePath(stop)) {
+    reason_ = planning_->reason();
+    stage_ = PipelineStage::Learned;
+    return false;
+  }
+  planning_->sample(options_.fps);
+  times_.path = planning_->times().path;
+  times_.trajectory = planning_->times().trajectory;
+  stage_ = PipelineStage::Planned;
+  return true;
+}
+
+bool Pipeline::resample(double fps) {
+  if (stage_ < PipelineStage::Planned) {
+    reason_ = "resample needs a path";
+    return false;
+  }
+  planning_->sample(fps);
+  times_.trajectory = planning_->times().trajectory;
+  stage_ = PipelineStage::Planned;
+  return true;
+}
+
+bool Pipeline::animate() {
+  if (stage_ < PipelineStage::Planned) {
+    reason_ = "animate needs a planned trajectory";
+    return false;
+  }
+  if (library_.empty()) library_ = loadLibrary(options_.motions);
+  generate_ = GenerateReport{};
+  animation_ = generateAnimation(planning_->space().system(), planning_->trajectory(), library_, generate_);
+  untuned_ = animation_;
+  times_.locomotion = generate_.locomotionSeconds;
+  times_.manipulation = generate_.manipulationSeconds;
+  before_ = after_ = ResidualReport{};
+  tuning_ = TuningReport{};
+  stage_ = PipelineStage::Animated;
+  return true;
+}
+
+bool Pipeline::tune() {
+  if (stage_ < PipelineStage::Animated) {
+    reason_ = "tune needs an animation";
+    return false;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!world_) world_ = std::make_unique<BodyWorld>(scene_);
+  animation_ = untuned_;  // rerunnable: always tune what GENERATEANIMATION made
+  before_ = findResidualCollisions(*world_, animation_);
+  // Each retry tunes with its own stream of the one seed.
+  tuning_ = tuneAnimation(*world_, animation_, before_, planning_->seed() * 1000003ULL + retries_, options_.tuning);
+  after_ = tuning_.success && before_.collidingFrames == 0 ? before_ : findResidualCollisions(*world_, animation_);
+  times_.residual = since(t0);
+  if (after_.collidingFrames > 0) {
+    if (tuning_.failedFrame < 0 && !after_.collisions.empty()) tuning_.failedFrame = after_.collisions.front().frame;
+    reason_ = tuning_.reason.empty() ? std::to_string(after_.collidingFrames) + " frames still collide after tuning"
+                                     : tuning_.reason;
+    return false;
+  }
+  stage_ = PipelineStage::Tuned;
+  return true;
+}
+
+bool Pipeline::removeFailedEdge() {
+  const planner::Trajectory& t = planning_->trajectory();
+  const int k = tuning_.failedFrame;
+  if (k < 0 || k >= static_cast<int>(t.frames.size())) return false;
+  return planning_->removeEdgeOfSegment(planning_->rawSegmentAt(t.frames[k]));
+}
+
+bool Pipeline::run(const planner::StopFn& stop, const std::function<void(double)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double learnedBefore = stage_ == PipelineStage::None ? 0.0 : times_.learn;
+  retries_ = 0;
+  // Learning is the first half of the progress bar; each attempt of the loop shares the rest.
+  if (stage_ == PipelineStage::None)
+    learn(stop, progress ? std::function<void(double)>([&](double f) { progress(0.5 * f); }) : nullptr);
+  bool ok = false;
+  for (;;) {
+    if (stop && stop()) {
+      reason_ = "cancelled";
+      break;
+    }
+    if (!plan(stop)) break;
+    animate();
+    if (tune()) {
+      ok = true;
+      break;
+    }
+    // Algorithm 3: drop the edge where tuning failed and search again, up to ntry times.
+    const std::string why = reason_;
+    if (retries_ >= ntry()) {
+      reason_ = "tuning failed after " + std::to_string(retries_) + " replanning attempts: " + why;
+      break;
+    }
+    if (!removeFailedEdge()) {
+      reason_ = "tuning failed and no roadmap edge could be removed: " + why;
+      break;
+    }
+    ++retries_;
+    if (progress) progress(0.5 + 0.5 * retries_ / (ntry() + 1.0));
+  }
+  if (progress) progress(1.0);
+  times_.total = since(t0) + learnedBefore;
+  if (!ok && stage_ == PipelineStage::Tuned) stage_ = PipelineStage::Animated;
+  return ok;
+}
+
+}  // namespace porter::animation
