@@ -26,6 +26,12 @@ add_library(porter_gui STATIC
   timeline.cpp
   velocity_space_view.cpp
   frame_export.cpp
+  autosave.cpp
+  edit_commands.cpp
+  edit_feedback.cpp
+  edit_overlay.cpp
+  property_panel.cpp
+  scene_document.cpp
 )
 target_include_directories(porter_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(porter_gui SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})

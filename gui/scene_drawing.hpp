@@ -26,6 +26,10 @@ public:
   /// per character. Throws porter::Error when it does not.
   void show(const porter::SceneConfig& c);
 
+  /// The object's node (null when it has no mesh) and character i's, for highlighting.
+  osg::Node* objectNode() const { return object_.get(); }
+  osg::Node* characterNode(std::size_t i) const { return characters_.at(i)->node(); }
+
   /// Hides (true) or shows the environment above cutHeight(). Starts cut away.
   void setCutAway(bool on);
   bool cutAway() const { return cut_->getNumClipPlanes() > 0; }

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       {"OsgConvert", makeOsgConvertTests},   {"CharacterNode", makeCharacterNodeTests},
       {"SceneView", makeSceneViewTests},     {"MainWindow", makeMainWindowTests},
       {"CommandLine", makeCommandLineTests}, {"SceneDrawing", makeSceneDrawingTests},
-      {"StandardView", makeStandardViewTests}};
+      {"StandardView", makeStandardViewTests}, {"Authoring", makeAuthoringTests}};
   QStringList args = QApplication::arguments();
   std::string only;
   if (args.size() > 1 && !args[1].startsWith('-')) {

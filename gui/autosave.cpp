@@ -1,0 +1,69 @@
+#include "gui/autosave.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QStandardPaths>
+
+#include <exception>
+
+#include "core/scene_json.hpp"
+#include "gui/scene_document.hpp"
+
+namespace porter::gui {
+
+namespace {
+QString recoveryDir() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation)).filePath("recovery");
+}
+QString originFile() { return QDir(recoveryDir()).filePath("origin.txt"); }
+}  // namespace
+
+Autosave::Autosave(QObject* parent) : QObject(parent) {
+  timer_.setInterval(kIntervalMs);
+  connect(&timer_, &QTimer::timeout, this, &Autosave::saveNow);
+}
+
+QString Autosave::recoveryFile() { return QDir(recoveryDir()).filePath("scene.json"); }
+
+QString Autosave::recoveredOrigin() {
+  QFile f(originFile());
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(f.readAll()).trimmed();
+}
+
+bool Autosave::hasRecovery() { return QFileInfo::exists(recoveryFile()); }
+
+void Autosave::discard() {
+  QFile::remove(recoveryFile());
+  QFile::remove(originFile());
+}
+
+void Autosave::watch(SceneDocument* doc) {
+  doc_ = doc;
+  savedIndex_ = doc ? doc->undoStack()->index() : -1;
+  if (doc_) timer_.start();
+  else timer_.stop();
+}
+
+bool Autosave::saveNow() {
+  if (!doc_ || !doc_->isModified() || doc_->undoStack()->index() == savedIndex_) return false;
+  if (!QDir().mkpath(recoveryDir())) {
+    emit error(tr("Autosave: cannot create %1").arg(recoveryDir()));
+    return false;
+  }
+  try {
+    // saveScene rewrites relative mesh and character paths for the recovery folder.
+    porter::saveScene(doc_->scene(), recoveryFile().toStdString());
+  } catch (const std::exception& e) {
+    emit error(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  QFile f(originFile());
+  if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(doc_->file().toUtf8());
+  savedIndex_ = doc_->undoStack()->index();
+  emit saved(recoveryFile());
+  return true;
+}
+
+}  // namespace porter::gui

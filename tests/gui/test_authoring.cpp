@@ -1,0 +1,282 @@
+// Scene authoring through the UI: DOF sliders and typed values, undo and redo, the modified flag and the save
+// round trip, bad files reported in the window, collisions drawn red, the recovery file offered after a crash.
+#include <QAbstractButton>
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFrame>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBlock>
+#include <QTimer>
+
+#include <memory>
+
+#include "core/scene.hpp"
+#include "core/scene_json.hpp"
+#include "gui/autosave.hpp"
+#include "gui/edit_overlay.hpp"
+#include "gui/log_panel.hpp"
+#include "gui/main_window.hpp"
+#include "gui/property_panel.hpp"
+#include "gui/scene_document.hpp"
+#include "gui/scene_drawing.hpp"
+#include "gui/scene_tree.hpp"
+#include "gui/scene_view.hpp"
+#include "gui_tests.hpp"
+
+namespace porter::gui::test {
+namespace {
+
+QAction* action(QWidget* w, const char* name) { return w->findChild<QAction*>(name); }
+
+// Pixels that read as the collision tint under any lighting: strongly red, little green or blue.
+int redPixels(const QImage& image) {
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      if (qRed(p) > 120 && qGreen(p) < qRed(p) / 3 && qBlue(p) < qRed(p) / 3) ++n;
+    }
+  return n;
+}
+
+// Clicks `button` of the next modal message box once it shows.
+void answerNextMessageBox(QMessageBox::StandardButton button) {
+  QTimer::singleShot(0, [button] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (box) box->button(button)->click();
+  });
+}
+
+class AuthoringTests : public QObject {
+  Q_OBJECT
+  std::unique_ptr<QTemporaryDir> dir_;
+  std::unique_ptr<MainWindow> window_;
+  QString path_;
+
+  QString write(const QString& name, const QByteArray& text) {
+    const QString p = dir_->filePath(name);
+    QFile f(p);
+    if (f.open(QIODevice::WriteOnly)) f.write(text);
+    return p;
+  }
+  SceneDocument* doc() const { return window_->document(); }
+  PropertyPanel* panel() const { return window_->propertyPanel(); }
+
+private slots:
+  void init() {
+    Autosave::discard();
+    dir_ = std::make_unique<QTemporaryDir>();
+    QVERIFY(dir_->isValid());
+    path_ = write("small.json", kSmallScene);
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1000, 650);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(window_->openScene(path_));
+    QVERIFY(doc());
+  }
+  void cleanup() {
+    if (doc() && doc()->isModified()) answerNextMessageBox(QMessageBox::Discard);
+    window_.reset();
+    Autosave::discard();
+  }
+
+  void sliderEditsADofAndUndoRedoIt() {
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Object, -1}));
+    QCOMPARE(panel()->rowCount(), 6);  // x y z roll pitch yaw: the crate is not kept horizontal
+    QSlider* x = panel()->slider(0);
+    const double before = doc()->current().object.position.x();
+    QCOMPARE(before, 0.5);
+    x->setFocus();
+    QTest::keyClick(x, Qt::Key_PageUp);  // a user's step along the slider
+    const double after = doc()->current().object.position.x();
+    QVERIFY2(after > before, qPrintable(QString("x %1 -> %2").arg(before).arg(after)));
+    QCOMPARE(panel()->spinBox(0)->value(), after);
+    QVERIFY(!doc()->isModified());  // the current configuration is not saved
+
+    // A typed value is an edit of its own.
+    QLineEdit* line = panel()->spinBox(1)->findChild<QLineEdit*>();
+    QVERIFY(line);
+    line->selectAll();
+    QTest::keyClicks(line, "0.75");
+    QTest::keyClick(line, Qt::Key_Return);
+    QCOMPARE(doc()->current().object.position.y(), 0.75);
+
+    action(window_.get(), "actionUndo")->trigger();
+    QCOMPARE(doc()->current().object.position.y(), 0.0);
+    QCOMPARE(doc()->current().object.position.x(), after);
+    action(window_.get(), "actionUndo")->trigger();
+    QCOMPARE(doc()->current().object.position.x(), before);
+    QCOMPARE(panel()->spinBox(0)->value(), before);
+    action(window_.get(), "actionRedo")->trigger();
+    QCOMPARE(doc()->current().object.position.x(), after);
+    QCOMPARE(panel()->slider(0)->value(), x->value());
+  }
+
+  void characterBaseHasThreeDofs() {
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Character, 0}));
+    QCOMPARE(panel()->rowCount(), 3);
+    panel()->spinBox(2)->setValue(1.0);  // θ
+    QCOMPARE(doc()->current().bases[0].z(), 1.0);
+  }
+
+  void modifiedFlagAndSaveRoundTrip() {
+    QVERIFY(!doc()->isModified());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Object, -1}));
+    panel()->spinBox(0)->setValue(1.25);
+    QVERIFY(!doc()->isModified());
+    QTest::mouseClick(window_->findChild<QPushButton*>("setStartButton"), Qt::LeftButton);
+    QVERIFY(doc()->isModified());
+    QVERIFY(window_->isWindowModified());
+    QCOMPARE(doc()->scene().start.object.position.x(), 1.25);
+    // Undo back to the saved state is unmodified again; redo is modified.
+    action(window_.get(), "actionUndo")->trigger();
+    QVERIFY(!doc()->isModified());
+    QCOMPARE(doc()->scene().start.object.position.x(), 0.5);
+    action(window_.get(), "actionRedo")->trigger();
+    QVERIFY(doc()->isModified());
+
+    const QString copy = dir_->filePath("edited.json");
+    QVERIFY(window_->saveScene(copy));
+    QVERIFY(!doc()->isModified());
+    QVERIFY(!window_->isWindowModified());
+    const porter::Scene saved = porter::loadScene(copy.toStdString());
+    QCOMPARE(saved.start.object.position.x(), 1.25);
+    QCOMPARE(QString::fromStdString(porter::compareScenes(saved, doc()->scene())), QString());
+    action(window_.get(), "actionUndo")->trigger();  // past the save
+    QVERIFY(doc()->isModified());
+  }
+
+  void addedPrimitiveIsUndoneAndSaved() {
+    const std::size_t n = doc()->scene().environment.size();
+    QVERIFY(window_->addPrimitive("box"));
+    QCOMPARE(doc()->scene().environment.size(), n + 1);
+    QVERIFY(doc()->isModified());
+    QCOMPARE(window_->sceneTree()->topLevelItem(0)->childCount(), static_cast<int>(n + 1));
+    QCOMPARE(window_->sceneTree()->selectedPart(), (ScenePart{ScenePart::Kind::EnvironmentItem, static_cast<int>(n)}));
+    QCOMPARE(panel()->rowCount(), 4);  // x y z yaw of the item
+    panel()->spinBox(1)->setValue(-1.5);
+    QCOMPARE(doc()->scene().environment.back().pose.translation().y(), -1.5);
+    const QString copy = dir_->filePath("with_box.json");
+    QVERIFY(window_->saveScene(copy));
+    QCOMPARE(porter::loadScene(copy.toStdString()).environment.size(), n + 1);
+    action(window_.get(), "actionUndo")->trigger();
+    action(window_.get(), "actionUndo")->trigger();
+    QCOMPARE(doc()->scene().environment.size(), n);
+    QVERIFY(!window_->addPrimitive("teapot"));
+    QVERIFY(!window_->errorBannerText().isEmpty());
+  }
+
+  void brokenSceneFileShowsTheFieldInTheWindow() {
+    QVERIFY(!window_->errorBanner()->isVisible());
+    QByteArray text(kSmallScene);
+    text.replace("\"half_extents\": [0.3, 0.2, 0.15]", "\"half_extents\": \"large\"");
+    QVERIFY(text != QByteArray(kSmallScene));
+    const QString bad = write("broken.json", text);
+    QVERIFY(!window_->openScene(bad));
+    QVERIFY(window_->errorBanner()->isVisible());
+    const QString shown = window_->errorBannerText();
+    QVERIFY2(shown.contains("broken.json") && shown.contains("/object/shapes/0/half_extents"), qPrintable(shown));
+    QCOMPARE(window_->logPanel()->errorCount(), 1);
+    QVERIFY(window_->logPanel()->document()->lastBlock().text().contains("/object/shapes/0/half_extents"));
+    // The scene that was open stays open and editable.
+    QCOMPARE(window_->currentFile(), QFileInfo(path_).absoluteFilePath());
+    QVERIFY(doc());
+    QVERIFY(window_->isVisible());
+    QVERIFY(window_->openScene(path_));
+    QVERIFY(!window_->errorBanner()->isVisible());
+  }
+
+  void collisionTurnsTheBodyRed() {
+    window_->sceneView()->setDecorationsVisible(false);
+    window_->showStandardView(StandardView::Top);
+    // The small scene starts with the mannequin's bound under the crate: both red. Step the mannequin aside.
+    QVERIFY(window_->feedback().objectColliding && window_->feedback().charactersColliding.at(0));
+    QVERIFY(hasCollisionTint(window_->drawing()->characterNode(0)));
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Character, 0}));
+    panel()->spinBox(1)->setValue(-1.2);
+    QVERIFY(!hasCollisionTint(window_->drawing()->characterNode(0)));
+    const auto& f = window_->feedback();
+    QVERIFY2(f.problems.empty(), f.problems.empty() ? "" : f.problems.front().c_str());
+    QVERIFY(!f.objectColliding);
+    QVERIFY(!hasCollisionTint(window_->drawing()->objectNode()));
+    const int redBefore = redPixels(window_->sceneView()->grabImage());
+
+    // Into the wall at x = 2.5.
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Object, -1}));
+    panel()->spinBox(0)->setValue(2.5);
+    QVERIFY(window_->feedback().objectColliding);
+    QVERIFY(!window_->feedback().problems.empty());
+    QVERIFY(hasCollisionTint(window_->drawing()->objectNode()));
+    QVERIFY(panel()->feedbackLabel()->text().contains("Invalid configuration"));
+    const QImage img = window_->sceneView()->grabImage();
+    saveForInspection(img, "authoring_collision.png");
+    const int redAfter = redPixels(img);
+    QVERIFY2(redAfter > redBefore + 200, qPrintable(QString("red pixels %1 -> %2").arg(redBefore).arg(redAfter)));
+
+    action(window_.get(), "actionUndo")->trigger();
+    QVERIFY(!window_->feedback().objectColliding);
+    QVERIFY(!hasCollisionTint(window_->drawing()->objectNode()));
+  }
+
+  void recoveryFileIsOfferedAfterACrash() {
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Object, -1}));
+    panel()->spinBox(2)->setValue(1.4);
+    doc()->setGoalFromCurrent();
+    QVERIFY(doc()->isModified());
+    QVERIFY(window_->autosave()->saveNow());
+    QVERIFY(Autosave::hasRecovery());
+    QVERIFY(!window_->autosave()->saveNow());  // nothing new since
+    // A crash: the window goes without closeEvent, the recovery file stays.
+    window_.reset();
+    QVERIFY(Autosave::hasRecovery());
+
+    window_ = std::make_unique<MainWindow>();
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_->offerRecovery();
+    QMessageBox* box = window_->findChild<QMessageBox*>("recoveryPrompt");
+    QVERIFY(box);
+    QTRY_VERIFY(box->isVisible());
+    QVERIFY(box->text().contains("small.json"));
+    QTest::mouseClick(box->findChild<QPushButton*>("restoreButton"), Qt::LeftButton);
+    QVERIFY(doc());
+    QVERIFY(doc()->isModified());
+    QCOMPARE(window_->currentFile(), QFileInfo(path_).absoluteFilePath());
+    QCOMPARE(doc()->scene().goal.object.position.z(), 1.4);
+    // Saving writes the original file and drops the recovery file.
+    QVERIFY(window_->saveScene(window_->currentFile()));
+    QVERIFY(!Autosave::hasRecovery());
+    QCOMPARE(porter::loadScene(path_.toStdString()).goal.object.position.z(), 1.4);
+  }
+
+  void closingWithUnsavedChangesAsks() {
+    doc()->setStartFromCurrent();
+    doc()->setCurrentDof(0, 1.0);
+    doc()->setStartFromCurrent();
+    QVERIFY(doc()->isModified());
+    answerNextMessageBox(QMessageBox::Cancel);
+    QVERIFY(!window_->close());
+    QVERIFY(window_->isVisible());
+    answerNextMessageBox(QMessageBox::Discard);
+    QVERIFY(window_->close());
+    QVERIFY(!Autosave::hasRecovery());
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<QObject> makeAuthoringTests() { return std::make_unique<AuthoringTests>(); }
+
+}  // namespace porter::gui::test
+
+#include "test_authoring.moc"
