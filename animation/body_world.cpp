@@ -19,13 +19,23 @@ BodyWorld::BodyWorld(const Scene& scene) : scene_(scene), world_(std::make_uniqu
       everything_.push_back(g);
     }
     // Adjacent links, and pairs already in contact in the rest pose (the shoulder capsule against the thorax,
-    // say): these are modelling artefacts, not collisions to tune away.
+    // say): these are modelling artefacts, not collisions to tune away. So are the arm against the torso in
+    // the neutral pose (every joint at zero, the arms hanging straight): the upper arm's capsule lies in the
+    // flank's there, as a real arm rests against the side of the body when it carries low, and no swivel
+    // within the limits takes it out (the workout bar, held at the waist).
     Data d(m);
     forwardKinematics(m, d, ch.rest);
     for (int b = 0; b < m.numBodies(); ++b) world_->setPose(gs[b], d.bodyPoses[b]);
     for (int a = 0; a < m.numBodies(); ++a)
       for (int b = a + 1; b < m.numBodies(); ++b)
         if (m.adjacent(a, b) || world_->collides(gs[a], gs[b])) world_->ignorePair(gs[a], gs[b]);
+    forwardKinematics(m, d, m.neutral());
+    for (int b = 0; b < m.numBodies(); ++b) world_->setPose(gs[b], d.bodyPoses[b]);
+    for (int a = 0; a < m.numBodies(); ++a)
+      for (int b = 0; b < m.numBodies(); ++b)
+        if (m.joint(a).group == DofGroup::Adaptability && m.joint(b).group == DofGroup::Grasp &&
+            world_->collides(gs[a], gs[b]))
+          world_->ignorePair(gs[a], gs[b]);
     std::vector<std::vector<int>> chains(3);
     for (int b = 0; b < m.numBodies(); ++b) chains[static_cast<int>(m.joint(b).group)].push_back(b);
     chainBodies_.push_back(std::move(chains));

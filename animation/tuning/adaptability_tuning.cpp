@@ -41,9 +41,11 @@ BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const Coll
   p.numFrames = n;
   p.first = block.first;
   p.last = block.last;
+  int placed = -1;  // the frame whose other characters and object are in the world now
   p.feasible = [&](int k, double a) {
     if (!blend(k, a, q)) return false;
-    world.placeFrame(anim, k);
+    if (placed != k) world.placeFrame(anim, k);
+    placed = k;
     world.placeCharacter(c, q);
     // Case 2 of §5.3: a collision left on another chain is the next block's business.
     return !world.chainCollides(c, Chain::Adaptability);

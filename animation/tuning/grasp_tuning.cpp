@@ -77,6 +77,7 @@ private:
   std::vector<VecX> q_;
   Pose obj_;
   int lo_ = -1, hi_ = -1;
+  int placed_ = -1;  // the frame the world holds (anim_ as it is), -1 when unknown
 };
 
 void GraspTuner::snapshot() {
@@ -111,13 +112,15 @@ bool GraspTuner::blend(int k, double a) {
 }
 
 void GraspTuner::place(int k) {
-  world_.placeFrame(anim_, k);
+  if (placed_ != k) world_.placeFrame(anim_, k);  // the characters that don't carry stay as placed
+  placed_ = k;
   world_.placeObject(obj_);
   for (int ci : carriers_) world_.placeCharacter(ci, q_[ci]);
 }
 
 std::vector<std::pair<int, int>> GraspTuner::runs(const Check& hit) {
   std::vector<std::pair<int, int>> out;
+  placed_ = -1;
   for (int k = block_.first; k <= block_.last; ++k) {
     world_.placeFrame(anim_, k);
     if (!hit()) continue;
@@ -132,6 +135,7 @@ std::vector<std::pair<int, int>> GraspTuner::runs(const Check& hit) {
 bool GraspTuner::tuneFrames(int first, int last, const Sampler& sample, const Check& check, bool pin,
                             double unsolved, int& attempts) {
   snapshot();
+  placed_ = -1;
   WarpProblem p;
   p.numFrames = anim_.numFrames();
   p.first = first;
@@ -173,6 +177,7 @@ bool GraspTuner::tuneFrames(int first, int last, const Sampler& sample, const Ch
     anim_.object[k] = obj_;
     for (int ci : carriers_) anim_.characters[ci][k] = q_[ci];
   }
+  placed_ = -1;
   lo_ = lo_ < 0 ? best.lo : std::min(lo_, best.lo);
   hi_ = std::max(hi_, best.hi);
   return true;

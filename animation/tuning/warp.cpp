@@ -44,6 +44,14 @@ WarpResult solveWarp(const WarpProblem& p) {
   std::vector<double> checked(n, -1.0);  // the alpha each frame was last found acceptable at
   r.unsolved.assign(n, false);
   const int maxUnsolved = static_cast<int>(p.maxUnsolvedFraction * (p.last - p.first + 1));
+  // Case 1 of §5.3: the modified block itself (alpha = 1) must be free of collisions on the chain, or the
+  // candidate is rejected before any warping; one check per frame.
+  int failsAtOne = 0;
+  for (int k = p.first; k <= p.last; ++k)
+    if (!p.feasible(k, 1.0) && ++failsAtOne > maxUnsolved) {
+      r.badFrame = k;
+      return r;
+    }
   for (int k = p.first; k <= p.last; ++k) {
     // Frames inside the block that are already free (between two contacts) need no blend of their own.
     if (p.feasible(k, 0.0)) {
