@@ -75,7 +75,8 @@ Pose extrasPose(const nlohmann::json& j, const GltfDocument& doc, const std::str
 }
 
 struct GraspInfo {
-  std::string node;
+  std::string node;                   ///< the body holding the grasp frame
+  std::vector<std::string> touching;  ///< bodies touching the object by design (the node among them)
   bool hasFrames = false;
   Pose inBody = Pose::Identity(), inObject = Pose::Identity();
 };
@@ -199,8 +200,17 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
           throw Error(doc.file, gw + "/node", "expected the grasping body's node name");
         GraspInfo info;
         info.node = g["node"].get<std::string>();
-        if (std::none_of(items.begin(), items.end(), [&](const Item& it) { return it.name == info.node; }))
-          throw Error(doc.file, gw + "/node", "no collision node named \"" + info.node + "\"");
+        info.touching = {info.node};
+        if (g.contains("touching")) {
+          if (!g["touching"].is_array()) throw Error(doc.file, gw + "/touching", "expected an array of node names");
+          for (const auto& t : g["touching"]) {
+            if (!t.is_string()) throw Error(doc.file, gw + "/touching", "expected node names");
+            info.touching.push_back(t.get<std::string>());
+          }
+        }
+        for (const std::string& name : info.touching)
+          if (std::none_of(items.begin(), items.end(), [&](const Item& it) { return it.name == name; }))
+            throw Error(doc.file, gw, "no collision node named \"" + name + "\"");
         if (g.contains("in_body") || g.contains("in_object")) {
           info.inBody = extrasPose(g.value("in_body", nlohmann::json()), doc, gw + "/in_body");
           info.inObject = extrasPose(g.value("in_object", nlohmann::json()), doc, gw + "/in_object");
@@ -219,7 +229,7 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
         const std::string body = lower(it.name.substr(it.name.rfind('/') + 1));
         for (const char* word : {"hand", "gripper", "finger"})
           if (body.find(word) != std::string::npos) {
-            grasps.push_back({it.name});
+            grasps.push_back({it.name, {it.name}});
             break;
           }
       }
@@ -228,11 +238,11 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
     rep.graspSource = "none";
   }
   std::set<std::string> graspBodies;
-  for (const GraspInfo& g : grasps) graspBodies.insert(g.node);
+  for (const GraspInfo& g : grasps) graspBodies.insert(g.touching.begin(), g.touching.end());
   rep.graspBodies.assign(graspBodies.begin(), graspBodies.end());
 
-  // The pairs, fixed over the frames.
-  std::vector<std::pair<int, int>> pairs;
+  // The pairs, fixed over the frames; the excluded grasp contacts apart.
+  std::vector<std::pair<int, int>> pairs, allowed;
   for (int i = 0; i < int(items.size()); ++i)
     for (int j = i + 1; j < int(items.size()); ++j) {
       const Item &a = items[i], &b = items[j];
@@ -240,8 +250,10 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
       if (envA && envB) continue;
       if (a.kind == Kind::Body && b.kind == Kind::Body && a.character == b.character) continue;
       const Item& other = a.kind == Kind::Object ? b : a;
-      if ((a.kind == Kind::Object || b.kind == Kind::Object) && other.kind == Kind::Body && graspBodies.count(other.name))
+      if ((a.kind == Kind::Object || b.kind == Kind::Object) && other.kind == Kind::Body && graspBodies.count(other.name)) {
+        allowed.emplace_back(a.kind == Kind::Object ? i : j, a.kind == Kind::Object ? j : i);
         continue;
+      }
       // The environment item first, then the object, in the report.
       if (envB || (b.kind == Kind::Object && !envA)) pairs.emplace_back(j, i);
       else pairs.emplace_back(i, j);
@@ -263,6 +275,18 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
     }
   }
   rep.intersectingFrames = static_cast<int>(badFrames.size());
+  for (const auto& [o, body] : allowed) {
+    VerifyReport::Allowed a;
+    a.node = items[body].name;
+    for (int f = 0; f < rep.frames; ++f) {
+      const Penetration p =
+          penetration(*items[o].solid, poseAt(items[o], f), *items[body].solid, poseAt(items[body], f), opt.tolerance);
+      if (p.depth <= opt.tolerance) continue;
+      ++a.frames;
+      a.maxDepth = std::max(a.maxDepth, p.depth);
+    }
+    rep.allowedContacts.push_back(a);
+  }
 
   // Closure of every grasp and the object's tilt, where the exporter wrote what they need.
   if (object) {

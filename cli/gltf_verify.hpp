@@ -4,8 +4,9 @@
 //
 // Pairs checked on every key time of animation 0: every environment item against every body and the object;
 // bodies of different characters against each other; every body against the object, except a grasping body
-// (named by the object node's extras.porter.grasps, or, for files without them, bodies whose names say hand,
-// gripper or finger). Bodies of one character are not checked against each other: self-collision between
+// (the bodies the object node's extras.porter.grasps name as touching it by design: Porter's rule is the hand and a
+// mannequin's forearm; for files without extras, bodies whose names say hand, gripper or finger). Those excluded
+// contacts are measured too and reported apart. Bodies of one character are not checked against each other: self-collision between
 // non-adjacent bodies is Porter's own residual-collision pass (§5.3), and adjacent bodies overlap by design.
 // When the object node's extras carry the grasp frames, the grasp closure (distance between the hand's grasp frame
 // and the object's grasp point) is measured on every frame too, and so is the object's tilt when it must stay
@@ -47,6 +48,14 @@ struct VerifyReport {
   std::vector<std::string> openNodes;  ///< the nodes that have such parts
   std::string graspSource;                  ///< "extras", "names" or "none"
   std::vector<std::string> graspBodies;     ///< node names excluded against the object
+  /// The excluded (body, object) pairs are still measured, for information: frames over the tolerance and the
+  /// deepest, per body. They never make the file unclean.
+  struct Allowed {
+    std::string node;
+    int frames = 0;
+    double maxDepth = 0;
+  };
+  std::vector<Allowed> allowedContacts;
   long pairTests = 0;                       ///< node pairs whose boxes overlapped and were tested, over all frames
   std::vector<Intersection> intersections;  ///< every (frame, pair) deeper than the tolerance
   int intersectingFrames = 0;

@@ -103,6 +103,10 @@ int runVerify(const std::vector<std::string>& args) {
                                                 std::to_string(rep.intersectingFrames) + " frames, deepest " +
                                                 mm(rep.maxDepth))
             << "\n";
+  for (const VerifyReport::Allowed& a : rep.allowedContacts)
+    if (a.frames > 0)
+      std::cout << "  excluded grasp contact " << a.node << " x collision/object: " << a.frames
+                << " frames over the tolerance, deepest " << mm(a.maxDepth) << " (not counted)\n";
   if (rep.closureChecked)
     std::cout << "  grasp closure: max " << mm(rep.maxClosureDistance) << ", "
               << rep.maxClosureAngle * 180 / kPi << " deg" << (rep.closureErrors.empty() ? "" : "  (OVER TOLERANCE)")
@@ -132,6 +136,12 @@ int runVerify(const std::vector<std::string>& args) {
     j["pair_tests"] = rep.pairTests;
     j["excluded"] = {{"grasp_source", rep.graspSource},
                      {"grasp_bodies", rep.graspBodies},
+                     {"grasp_contacts", [&] {
+                        nlohmann::json a = nlohmann::json::array();
+                        for (const VerifyReport::Allowed& c : rep.allowedContacts)
+                          a.push_back({{"node", c.node}, {"frames_over_tolerance", c.frames}, {"max_depth_m", c.maxDepth}});
+                        return a;
+                      }()},
                      {"same_character", "not checked here: self-collision is Porter's residual-collision pass"}};
     int env = 0, bodies = 0, object = 0;
     auto& list = j["intersections"]["list"] = nlohmann::json::array();

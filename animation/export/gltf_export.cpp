@@ -449,9 +449,17 @@ std::vector<std::uint8_t> encodeGlb(const Scene& scene, const Animation& anim, c
         const Model& m = scene.characters[c].character->model;
         const Frame& effector = m.frames()[arm->effector];
         const GltfPose inBody = toGltf(effector.placement), inObject = toGltf(g.frame);
+        // The bodies that touch the object by design, as BodyWorld leaves them out: the hand, and a mannequin's
+        // forearm, whose capsule reaches the wrist centre just off the held surface.
+        const std::string prefix = "collision/" + g.character + "/";
+        Json touching = Json::array({prefix + m.body(effector.body).name});
+        const int forearm = m.joint(effector.body).parent;
+        if (scene.characters[c].character->kind == CharacterKind::Mannequin && forearm >= 0)
+          touching.push_back(prefix + m.body(forearm).name);
         grasps.push_back(Json{{"character", g.character},
                               {"arm", g.arm},
-                              {"node", "collision/" + g.character + "/" + m.body(effector.body).name},
+                              {"node", prefix + m.body(effector.body).name},
+                              {"touching", std::move(touching)},
                               {"in_body", {{"translation", vec(inBody.t)}, {"rotation", quat(inBody.q)}}},
                               {"in_object", {{"translation", vec(inObject.t)}, {"rotation", quat(inObject.q)}}}});
       }

@@ -24,7 +24,8 @@ TEST(CliVerify, ChecksEveryFrameOfTheWorkoutAnimation) {
   EXPECT_TRUE(v["nodes"]["object"].get<bool>());
   EXPECT_GT(v["pair_tests"].get<long>(), 0);
   EXPECT_EQ(v["excluded"]["grasp_source"], "extras") << "the exporter names the grasping bodies";
-  EXPECT_EQ(v["excluded"]["grasp_bodies"].size(), 3u) << "two hands and a gripper";
+  EXPECT_EQ(v["excluded"]["grasp_bodies"].size(), 5u) << "two hands and their forearms, a gripper";
+  EXPECT_EQ(v["excluded"]["grasp_contacts"].size(), 5u) << "measured apart";
   // Closure measured from the file agrees with the plan's own figure.
   ASSERT_TRUE(v["closure"]["checked"].get<bool>());
   EXPECT_NEAR(v["closure"]["max_m"].get<double>(), rep["closure_error_max_m"].get<double>(), 1e-5);

@@ -252,8 +252,17 @@ TEST(GltfVerify, GraspingHandIsLeftOutAndClosureIsMeasured) {
 
   VerifyReport r = verify(p.scene, held);
   EXPECT_EQ(r.graspSource, "extras");
-  EXPECT_EQ(r.graspBodies, std::vector<std::string>{handNode});
+  // Porter's rule, written by the exporter: the hand and a mannequin's forearm touch the object by design.
+  const std::string forearmNode = "collision/alice/" + ch.model.body(ch.model.joint(hand).parent).name;
+  EXPECT_EQ(r.graspBodies, (std::vector<std::string>{forearmNode, handNode}));
   for (const Intersection& i : r.intersections) EXPECT_NE(i.b, handNode) << "frame " << i.frame;
+  // ... and are still measured, apart: the hand is inside the object on both frames.
+  ASSERT_EQ(r.allowedContacts.size(), 2u);
+  for (const VerifyReport::Allowed& a : r.allowedContacts)
+    if (a.node == handNode) {
+      EXPECT_EQ(a.frames, 2);
+      EXPECT_GT(a.maxDepth, 0.01);
+    }
   ASSERT_TRUE(r.closureChecked);
   // Frame 0 closes exactly (float32 keys); frame 1 is 6 mm open.
   ASSERT_EQ(r.closureErrors.size(), 1u);
