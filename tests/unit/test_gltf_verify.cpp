@@ -97,7 +97,9 @@ TEST(GltfVerify, BoxThroughAWallIsFoundAtTheFramesItOverlaps) {
   }
   // At frames 8 and 12 the object's face is 5 cm into the wall: its corners are exactly that deep.
   for (const Intersection& i : r.intersections)
-    if (i.frame == 8 || i.frame == 12) EXPECT_NEAR(i.depth, 0.05, 1e-5);
+    if (i.frame == 8 || i.frame == 12) {
+      EXPECT_NEAR(i.depth, 0.05, 1e-5);
+    }
 }
 
 TEST(GltfVerify, SeparatedAndTouchingWithinToleranceAreClean) {
