@@ -1,8 +1,12 @@
 #include "planner/guide_path.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <queue>
 #include <unordered_map>
+
+#include "planner/steering/reeds_shepp.hpp"
 
 namespace porter::planner {
 
@@ -20,23 +24,36 @@ struct KeyHash {
   }
 };
 
-}  // namespace
+// The placement of every base in the object's frame: (x, y, heading relative to the object's yaw).
+std::vector<Vec3> relativePlacement(const ReducedSystem& sys, const VecX& q) {
+  const Pose inv = sys.objectPose(q).inverse();
+  std::vector<Vec3> r;
+  for (int c = 0; c < sys.numCharacters(); ++c) {
+    const Vec3 b = sys.base(q, c);
+    const Vec3 l = inv * Vec3(b.x(), b.y(), 0);
+    r.push_back(Vec3(l.x(), l.y(), wrapAngle(b.z() - sys.yaw(q))));
+  }
+  return r;
+}
 
-GuidePath findGuidePath(ReducedSpace& space) {
+// How a search goes: the coarse one (few headings, stop near the goal) solves open scenes in a few dozen
+// expansions; the fine one (gentle turns, trees that meet exactly) is for groups that can't turn sharply.
+struct Search {
+  int gentle;        ///< gentle turns are kGuideTurn / gentle, and headings are keyed at that resolution (1: none)
+  double greed;      ///< weight of the heuristic
+  bool leadBound;    ///< the lead walker's Reeds–Shepp distance bounds the heuristic
+  bool meet;         ///< grow a backward tree to meet near the goal
+  int maxExpansions;
+};
+
+GuidePath search(ReducedSpace& space, const Search& how) {
   const ReducedSystem& sys = space.system();
   const Scene& scene = sys.scene();
   const VecX start = toReducedVector(scene, scene.start);
   const VecX goal = toReducedVector(scene, scene.goal);
-  const Pose startObject = sys.objectPose(start);
   const double startYaw = sys.yaw(start);
+  const std::vector<Vec3> rel = relativePlacement(sys, start);
 
-  // The group's rigid placement: every base in the object's frame at the start.
-  std::vector<Vec3> rel;
-  for (int c = 0; c < sys.numCharacters(); ++c) {
-    const Vec3 b = sys.base(start, c);
-    const Vec3 l = startObject.inverse() * Vec3(b.x(), b.y(), 0);
-    rel.push_back(Vec3(l.x(), l.y(), wrapAngle(b.z() - startYaw)));
-  }
   // Walking direction relative to the object: the mean heading of the walkers (any way for robots alone).
   double walkDir = 0;
   bool anyWalker = false;
@@ -46,10 +63,11 @@ GuidePath findGuidePath(ReducedSpace& space) {
       if (sys.isMannequin(c)) h += Vec2(std::cos(rel[c].z()), std::sin(rel[c].z())), anyWalker = true;
     if (anyWalker) walkDir = std::atan2(h.y(), h.x());
   }
-  const int nh = static_cast<int>(std::lround(2 * kPi / magic::kGuideTurn));
+  const double headingBin = magic::kGuideTurn / how.gentle;
+  const int nh = static_cast<int>(std::lround(2 * kPi / headingBin));
   const double z0 = start[2];
-  // The group placed rigidly with its object at (x, y, z, yaw).
-  auto placed = [&](double x, double y, double z, double yaw) {
+  // The group with its object at (x, y, z, yaw) and every base at r[c] in the object's frame.
+  auto placed = [&](double x, double y, double z, double yaw, const std::vector<Vec3>& r) {
     VecX q = start;
     q[0] = x;
     q[1] = y;
@@ -57,32 +75,36 @@ GuidePath findGuidePath(ReducedSpace& space) {
     q[sys.yawIndex()] = yaw;
     const Pose obj = sys.objectPose(q);
     for (int c = 0; c < sys.numCharacters(); ++c) {
-      const Vec3 w = obj * Vec3(rel[c].x(), rel[c].y(), 0);
-      q.segment<3>(sys.baseIndex(c)) = Vec3(w.x(), w.y(), wrapAngle(yaw + rel[c].z()));
+      const Vec3 w = obj * Vec3(r[c].x(), r[c].y(), 0);
+      q.segment<3>(sys.baseIndex(c)) = Vec3(w.x(), w.y(), wrapAngle(yaw + r[c].z()));
     }
     return q;
   };
-  const Vec3 goalPos = goal.head<3>();
-  const double goalYaw = sys.yaw(goal);
-  auto heuristic = [&](const VecX& q) {
-    return (q.head<3>() - goalPos).norm() + 0.3 * std::abs(wrapAngle(sys.yaw(q) - goalYaw));
-  };
-
-  // Hybrid A*: states are continuous; the lattice key only merges states that fall in one cell. A turn rotates
-  // the whole group about a point on the lead walker's lateral axis, so that walker steps forward along an arc
-  // (a forward-only walker can't be dragged sideways); without walkers the group turns about the object.
   int lead = -1;
   for (int c = 0; c < sys.numCharacters() && lead < 0; ++c)
     if (sys.isMannequin(c)) lead = c;
+  // Cost-to-go from q to `to`: the object's distance, or the lead walker's Reeds–Shepp distance at the radius of
+  // a gentle turn, whichever is longer (the walker can't turn on the spot, and a group on two axles turns wide).
+  const double leadRadius = magic::kGuideStep / magic::kGuideTurn;
+  auto heuristic = [&](const VecX& q, const VecX& to) {
+    const double h = (q.head<3>() - to.head<3>()).norm() + 0.3 * std::abs(wrapAngle(sys.yaw(q) - sys.yaw(to)));
+    if (lead < 0 || !how.leadBound) return h;
+    const Vec3 a = sys.base(q, lead), b = sys.base(to, lead);
+    return std::max(h, reedsSheppDistance({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, leadRadius));
+  };
+
+  // Hybrid A*: states are continuous; the lattice key only merges states that fall in one cell. A turn rotates
+  // the object about a point on the lead walker's lateral axis, so that walker steps forward along an arc (a
+  // forward-only walker can't be dragged sideways); without walkers the group turns about the object.
   auto keyOf = [&](const VecX& q) {
     return Key{static_cast<int>(std::lround((q[0] - start[0]) / magic::kGuideStep)),
                static_cast<int>(std::lround((q[1] - start[1]) / magic::kGuideStep)),
-               ((static_cast<int>(std::lround(wrapAngle(sys.yaw(q) - startYaw) / magic::kGuideTurn)) % nh) + nh) % nh,
+               ((static_cast<int>(std::lround(wrapAngle(sys.yaw(q) - startYaw) / headingBin)) % nh) + nh) % nh,
                static_cast<int>(std::lround((q[2] - z0) / magic::kGuideLift))};
   };
-  auto move = [&](const VecX& q, int dh, int dz, int dir) {
+  // The object's pose after a step (x, y, yaw), turning by dpsi about the pivot.
+  auto objectStep = [&](const VecX& q, double dpsi, int dir) {
     const double yaw = sys.yaw(q);
-    const double dpsi = dh * magic::kGuideTurn;
     Vec2 pivot, forward;
     if (lead >= 0) {
       const Vec3 b = sys.base(q, lead);
@@ -93,70 +115,193 @@ GuidePath findGuidePath(ReducedSpace& space) {
       forward = Vec2(std::cos(yaw + walkDir), std::sin(yaw + walkDir));
     }
     Vec2 obj = q.head<2>();
-    if (dh == 0) {
-      obj += dir * magic::kGuideStep * forward;
-    } else {
-      // Arc of length kGuideStep for the pivot point: centre on its left (dpsi > 0) or right.
-      const double R = magic::kGuideStep / magic::kGuideTurn;
-      const Vec2 left(-forward.y(), forward.x());
-      const Vec2 centre = pivot + (dpsi > 0 ? R : -R) * left;
-      const double a = dir * dpsi;
-      const Eigen::Rotation2Dd rot(a);
-      obj = centre + rot * (obj - centre);
-      return placed(obj.x(), obj.y(), q[2] + dz * magic::kGuideLift, wrapAngle(yaw + a));
+    if (dpsi == 0) return Vec3(obj.x() + dir * magic::kGuideStep * forward.x(),
+                               obj.y() + dir * magic::kGuideStep * forward.y(), yaw);
+    // Arc of length kGuideStep for the pivot point: centre on its left (dpsi > 0) or right.
+    const double R = magic::kGuideStep / std::abs(dpsi);
+    const Vec2 left(-forward.y(), forward.x());
+    const Vec2 centre = pivot + (dpsi > 0 ? R : -R) * left;
+    const double a = dir * dpsi;
+    obj = centre + Eigen::Rotation2Dd(a) * (obj - centre);
+    return Vec3(obj.x(), obj.y(), wrapAngle(yaw + a));
+  };
+  // Where the bases go with the object, best guess first. The carriers keep their placement in the object's
+  // frame (a rigid step); when that step is invalid, the other carriers flex within their shells: each one
+  // turns so that its own step is a circular arc (its heading follows its motion, like a trailer or a steered
+  // wheel; two nonholonomic bodies on different axles can't turn rigidly), or halfway to that, or back to its
+  // placement at the start. Headings stay within the cooperative space's tolerance of the start's.
+  const double headingLimit = 0.9 * magic::kHeadingTolerance;
+  auto candidates = [&](const VecX& q, const Vec3& o, double z) {
+    const std::vector<Vec3> now = relativePlacement(sys, q);
+    std::vector<VecX> out{placed(o.x(), o.y(), z, o.z(), now)};
+    if (sys.numCharacters() < 2 && lead >= 0) return out;
+    std::vector<Vec3> tracking = now;
+    const Pose next = sys.objectPose(out.front());
+    for (int c = 0; c < sys.numCharacters(); ++c) {
+      if (c == lead) continue;
+      const Vec3 b0 = sys.base(q, c);
+      const Vec3 w = next * Vec3(now[c].x(), now[c].y(), 0);
+      const Vec2 chord = w.head<2>() - b0.head<2>();
+      if (chord.norm() < 1e-6) continue;
+      double dirAngle = std::atan2(chord.y(), chord.x());
+      if (!sys.isMannequin(c) && std::cos(dirAngle - b0.z()) < 0) dirAngle += kPi;  // a robot may back up
+      const double heading = wrapAngle(2 * dirAngle - b0.z());  // chord along the mean heading: an arc
+      const double d = std::clamp(wrapAngle(heading - o.z() - rel[c].z()), -headingLimit, headingLimit);
+      tracking[c].z() = wrapAngle(rel[c].z() + d);
     }
-    return placed(obj.x(), obj.y(), q[2] + dz * magic::kGuideLift, yaw);
+    auto mix = [&](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+      std::vector<Vec3> m = a;
+      for (int c = 0; c < sys.numCharacters(); ++c)
+        m[c].z() = wrapAngle(a[c].z() + 0.5 * wrapAngle(b[c].z() - a[c].z()));
+      return m;
+    };
+    for (const auto& r : {tracking, mix(now, tracking), rel, mix(rel, tracking)}) {
+      VecX qn = placed(o.x(), o.y(), z, o.z(), r);
+      bool dup = false;
+      for (const VecX& e : out) dup = dup || (e - qn).cwiseAbs().maxCoeff() < 1e-6;
+      if (!dup) out.push_back(std::move(qn));
+    }
+    return out;
   };
 
+  // Bidirectional hybrid A*: one tree grows forward in time from the start, the other backward from the goal
+  // (its steps are the group's forward steps reversed: a walker still walks forward). Reaching an exact pose from a
+  // lattice is what a nonholonomic group can't do, so instead of aiming at the goal the trees meet: a new node is
+  // joined by one local path to a node of the other tree in the same lattice cell. Nodes keep their own
+  // configuration and parent, so the chain handed back is made of the very local paths that were checked.
+  struct Node {
+    VecX q;
+    int parent;
+    double g;
+  };
+  struct Tree {
+    bool backward = false;
+    VecX root, target;
+    std::vector<Node> nodes;
+    std::unordered_map<Key, double, KeyHash> best;
+    std::unordered_map<Key, std::vector<int>, KeyHash> columns;  ///< nodes by (ix, iy) cell
+    std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> open;
+  };
+  auto column = [](const Key& k) { return Key{k.ix, k.iy, 0, 0}; };
+  Tree trees[2];
+  for (int t = 0; t < 2; ++t) {
+    Tree& tr = trees[t];
+    tr.backward = t == 1;
+    tr.root = tr.backward ? goal : start;
+    tr.target = tr.backward ? start : goal;
+    tr.nodes.push_back({tr.root, -1, 0.0});
+    tr.best[keyOf(tr.root)] = 0;
+    tr.columns[column(keyOf(tr.root))].push_back(0);
+    tr.open.push({how.greed * heuristic(tr.root, tr.target), 0});
+  }
   GuidePath out;
-  std::unordered_map<Key, Key, KeyHash> parent;
-  std::unordered_map<Key, double, KeyHash> cost;
-  std::unordered_map<Key, VecX, KeyHash> state;
-  using Item = std::pair<double, Key>;
-  auto cmp = [](const Item& a, const Item& b) { return a.first > b.first; };
-  std::priority_queue<Item, std::vector<Item>, decltype(cmp)> open(cmp);
-  const Key k0 = keyOf(start);
-  cost[k0] = 0;
-  parent[k0] = k0;
-  state[k0] = start;
-  open.push({heuristic(start), k0});
-  while (!open.empty() && out.expansions < magic::kGuideMaxExpansions) {
-    const auto [f, k] = open.top();
-    open.pop();
-    const double g = cost[k];
-    const VecX q = state[k];
-    if (f > g + heuristic(q) + 1e-9) continue;  // stale entry
-    ++out.expansions;
-    if ((q.head<3>() - goalPos).norm() < 0.5 && std::abs(wrapAngle(sys.yaw(q) - goalYaw)) < 0.5) {
-      std::vector<VecX> rev;
-      for (Key c = k;; c = parent[c]) {
-        rev.push_back(state[c]);
-        if (c == k0) break;
+  auto branch = [](const Tree& tr, int i) {
+    std::vector<VecX> r;
+    for (; i >= 0; i = tr.nodes[i].parent) r.push_back(tr.nodes[i].q);
+    return r;  // from node i to the tree's root
+  };
+  // Joins node i of tree a to one of the nearest nodes of the other tree in the cells around k (a cell apart in
+  // position and height, two in heading); true, with `out` filled, on success.
+  auto meet = [&](int a, int i, const Key& k) {
+    const Tree& ta = trees[a];
+    const Tree& tb = trees[1 - a];
+    const VecX& qa = ta.nodes[i].q;
+    std::vector<std::pair<double, int>> near;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        auto it = tb.columns.find(Key{k.ix + dx, k.iy + dy, 0, 0});
+        if (it == tb.columns.end()) continue;
+        for (int j : it->second) {
+          const VecX& from = ta.backward ? tb.nodes[j].q : qa;
+          const VecX& to = ta.backward ? qa : tb.nodes[j].q;
+          if (lead >= 0) {  // the walker's step must go ahead of it, or its curve loops
+            const Vec3 p = sys.base(from, lead), r = sys.base(to, lead);
+            const Vec2 chord = r.head<2>() - p.head<2>();
+            const Vec2 h0(std::cos(p.z()), std::sin(p.z())), h1(std::cos(r.z()), std::sin(r.z()));
+            if (chord.dot(h0) < 0.5 * chord.norm() || chord.dot(h1) < 0.5 * chord.norm()) continue;
+          }
+          const double d = sys.distance(from, to);
+          if (d < magic::kGuideMeetDistance) near.push_back({d, j});
+        }
       }
-      // Every step was checked as a local path when it was expanded.
-      out.configurations.assign(rev.rbegin(), rev.rend());
+    std::sort(near.begin(), near.end());
+    if (near.size() > magic::kGuideMeetTries) near.resize(magic::kGuideMeetTries);
+    for (const auto& [d, j] : near) {
+      const VecX& qb = tb.nodes[j].q;
+      if (!(ta.backward ? space.checkMotion(qb, qa) : space.checkMotion(qa, qb))) continue;
+      std::vector<VecX> fwd = branch(trees[0], ta.backward ? j : i);
+      const std::vector<VecX> bwd = branch(trees[1], ta.backward ? i : j);
+      std::reverse(fwd.begin(), fwd.end());
+      fwd.insert(fwd.end(), bwd.begin(), bwd.end());
+      out.configurations = std::move(fwd);
       out.found = true;
-      return out;
+      return true;
     }
-    for (int dh : {-1, 0, 1})
+    return false;
+  };
+  if (meet(0, 0, keyOf(start))) return out;
+  int nearGoal = -1, nearGoalAt = 0;
+  std::vector<double> turns{-magic::kGuideTurn, 0, magic::kGuideTurn};
+  if (how.gentle > 1) turns.insert(turns.end(), {-magic::kGuideTurn / how.gentle, magic::kGuideTurn / how.gentle});
+  while (out.expansions < how.maxExpansions) {
+    // The forward tree alone until it comes near the goal (a new node there tries a local path to the goal
+    // itself). When that fails, the backward tree grows from the goal to meet it, the forward tree going on now
+    // and then; if they don't meet, the guide ends near the goal as it was.
+    int t = nearGoal < 0 || out.expansions % magic::kGuideFunnelRate == 0 ? 0 : 1;
+    if (trees[t].open.empty() && how.meet) t = 1 - t;
+    if (trees[t].open.empty()) break;
+    Tree& tr = trees[t];
+    const int i = tr.open.top().second;
+    tr.open.pop();
+    const VecX q = tr.nodes[i].q;
+    const double g = tr.nodes[i].g;
+    const Key k = keyOf(q);
+    if (tr.best[k] < g - 1e-12) continue;  // its cell was reached more cheaply since
+    ++out.expansions;
+    if (nearGoal >= 0 && out.expansions - nearGoalAt > magic::kGuideMeetExpansions) break;
+    if (t == 0 && nearGoal < 0 && (q.head<3>() - goal.head<3>()).norm() < magic::kGuideNearGoal &&
+        std::abs(wrapAngle(sys.yaw(q) - sys.yaw(goal))) < magic::kGuideNearGoal)
+      nearGoal = i, nearGoalAt = out.expansions;
+    if (nearGoal >= 0 && !how.meet) break;
+    for (double dpsi : turns)
       for (int dz : {-1, 0, 1})
         for (int dir : {1, -1}) {
-          if (dir < 0 && anyWalker) continue;  // walkers go forward only
-          const VecX qn = move(q, dh, dz, dir);
-          const Key n = keyOf(qn);
-          if (n == k) continue;
-          const double step = (qn.head<3>() - q.head<3>()).norm() + 0.3 * std::abs(dh) * magic::kGuideTurn;
-          const double gn = g + step;
-          auto it = cost.find(n);
-          if (it != cost.end() && it->second <= gn) continue;
-          if (!space.isValid(qn) || !space.checkMotion(q, qn)) continue;
-          cost[n] = gn;
-          parent[n] = k;
-          state[n] = qn;
-          open.push({gn + heuristic(qn), n});
+          if (anyWalker && dir != (tr.backward ? -1 : 1)) continue;  // walkers go forward only
+          const Vec3 o = objectStep(q, dpsi, dir);
+          const double z = q[2] + dz * magic::kGuideLift;
+          const double gn = g + (Vec3(o.x(), o.y(), z) - q.head<3>()).norm() + 0.3 * std::abs(dpsi);
+          for (const VecX& qn : candidates(q, o, z)) {
+            const Key n = keyOf(qn);
+            if (n == k) break;
+            auto it = tr.best.find(n);
+            if (it != tr.best.end() && it->second <= gn) break;
+            if (!space.isValid(qn) || !(tr.backward ? space.checkMotion(qn, q) : space.checkMotion(q, qn))) continue;
+            tr.best[n] = gn;
+            tr.nodes.push_back({qn, i, gn});
+            const int ni = static_cast<int>(tr.nodes.size()) - 1;
+            tr.columns[column(n)].push_back(ni);
+            if (meet(t, ni, n)) return out;
+            tr.open.push({gn + how.greed * heuristic(qn, tr.target), ni});
+            break;
+          }
         }
   }
+  if (nearGoal >= 0) {
+    out.configurations = branch(trees[0], nearGoal);
+    std::reverse(out.configurations.begin(), out.configurations.end());
+    out.found = true;
+  }
   return out;
+}
+
+}  // namespace
+
+GuidePath findGuidePath(ReducedSpace& space) {
+  GuidePath coarse = search(space, {1, 1.0, false, false, magic::kGuideCoarseExpansions});
+  if (coarse.found) return coarse;
+  GuidePath fine = search(space, {magic::kGuideGentle, magic::kGuideGreed, true, true, magic::kGuideMaxExpansions});
+  fine.expansions += coarse.expansions;
+  return fine;
 }
 
 }  // namespace porter::planner

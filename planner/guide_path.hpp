@@ -1,9 +1,12 @@
 #pragma once
-// A coarse guide for the sampler: the carrying group moved as one rigid body (every base kept where it stands
-// relative to the object at the start) over a lattice of forward steps, turns and lifts, searched by A*. Narrow
-// passages (doorways, gaps between columns) are where uniform samples of the 7–15 DOF reduced system almost never
-// fall; the guide tells the sampler where they are. The guide is not the answer: the roadmap planner still
-// builds and searches its roadmap from samples drawn around it and uniformly.
+// A coarse guide for the sampler: the carrying group moved over a lattice of forward steps, turns and lifts,
+// searched by hybrid A*. Narrow passages (doorways, gaps between columns) are where uniform samples of the 7–15 DOF
+// reduced system almost never fall; the guide tells the sampler where they are. The group moves rigidly (every
+// base kept where it stands relative to the object) while it can; when a rigid step is invalid, the other carriers
+// flex within their shells, each one's heading following its own motion (two nonholonomic bodies on different
+// axles, a walker and a robot at the ends of a slab, can't turn as one rigid body). A coarse search is tried
+// first; a fine one with gentle turns and a second tree grown back from the goal handles the rest. The guide is
+// not the answer: the roadmap planner still builds and searches its roadmap from samples drawn around it.
 #include <vector>
 
 #include "planner/reduced_space.hpp"
@@ -13,17 +16,32 @@ namespace porter::planner {
 namespace magic {
 constexpr double kGuideStep = 0.3;          ///< metres per lattice step of the object
 constexpr double kGuideTurn = kPi / 8;      ///< heading change of a turning step, radians
+/// Gentle turns change the heading by kGuideTurn / this per step (a wide arc: a group on two axles turns wide),
+/// and the lattice keys headings at that resolution.
+constexpr int kGuideGentle = 4;
 constexpr double kGuideLift = 0.1;          ///< height change of a lifting step, metres
 constexpr int kGuideMaxExpansions = 40000;  ///< lattice states expanded before the guide gives up
+constexpr int kGuideCoarseExpansions = 3000;  ///< the same for the coarse search tried first
+/// Weight of the heuristic (weighted A*: a guide needn't be the shortest way, only a way, found fast).
+constexpr double kGuideGreed = 2.0;
+/// The forward tree is near the goal within this distance (metres) and yaw (radians).
+constexpr double kGuideNearGoal = 0.5;
+/// Expansions, after the forward tree came near the goal, for the trees to meet; one forward expansion per this
+/// many backward ones meanwhile.
+constexpr int kGuideMeetExpansions = 20000;
+constexpr int kGuideFunnelRate = 4;
+/// Nearest nodes of the other tree a new node tries to join, up to this far (the reduced metric).
+constexpr double kGuideMeetDistance = 1.2;
+constexpr std::size_t kGuideMeetTries = 3;
 }  // namespace magic
 
 struct GuidePath {
   bool found = false;
-  std::vector<VecX> configurations;  ///< reduced configurations from near the start to near the goal
+  std::vector<VecX> configurations;  ///< from the start to the goal (or near it), each step a valid local path
   int expansions = 0;
 };
 
-/// Searches the lattice from the scene's start to near its goal. Collision checks are counted by the space.
+/// Searches the lattice from the scene's start to its goal (or near it). Collision checks are counted by the space.
 GuidePath findGuidePath(ReducedSpace& space);
 
 }  // namespace porter::planner

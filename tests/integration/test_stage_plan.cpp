@@ -2,6 +2,8 @@
 // valid (collision-free reduced model, cooperative constraints held).
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "core/scene_json.hpp"
 #include "planner/path_planning.hpp"
 
@@ -10,12 +12,13 @@ using namespace porter::planner;
 
 namespace {
 
-void planSeeds(const std::string& name, int seeds, int mustSucceed) {
+void planSeeds(const std::string& name, int seeds, int mustSucceed, const std::string& planner = "") {
   const Scene scene = loadScene(std::string(PORTER_DATA_DIR) + "/scenes/" + name + ".json");
   int ok = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     PathPlanningOptions o;
     o.seed = static_cast<std::uint64_t>(seed);
+    o.planner = planner;
     PathPlanning plan(scene, o);
     plan.learn();
     if (!plan.computePath()) continue;
@@ -30,7 +33,7 @@ void planSeeds(const std::string& name, int seeds, int mustSucceed) {
       EXPECT_EQ(t.frames.front().size(), 4 + 3 * static_cast<long>(scene.characters.size()));
     }
   }
-  EXPECT_GE(ok, mustSucceed) << name;
+  EXPECT_GE(ok, mustSucceed) << name << " " << planner;
 }
 
 }  // namespace
@@ -39,3 +42,17 @@ TEST(StagePlan, Office) { planSeeds("office", 5, 5); }
 TEST(StagePlan, Workout) { planSeeds("workout", 5, 5); }
 TEST(StagePlan, Columns) { planSeeds("columns", 5, 5); }
 TEST(StagePlan, LivingRoom) { planSeeds("living_room", 5, 5); }
+// A walker and a robot at the two ends of a slab, who can't turn as one rigid body (§6.2). Fewer seeds than the
+// others for the test's time; 20 seeds were measured by hand (see the planner's report).
+TEST(StagePlan, Factory) { planSeeds("factory", 3, 3); }
+
+// RRT-Connect and the basic PRM solve every scene too (one seed each, for time).
+class EveryPlanner : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+TEST_P(EveryPlanner, SolvesTheScene) { planSeeds(std::get<1>(GetParam()), 1, 1, std::get<0>(GetParam())); }
+INSTANTIATE_TEST_SUITE_P(StagePlan, EveryPlanner,
+                         ::testing::Combine(::testing::Values("prm", "rrtconnect"),
+                                            ::testing::Values("office", "workout", "columns", "living_room",
+                                                              "factory")),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+                         });
