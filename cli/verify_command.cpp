@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
@@ -175,7 +176,11 @@ int runVerify(const std::vector<std::string>& args) {
     j["closure"] = {{"checked", rep.closureChecked},
                     {"max_m", rep.maxClosureDistance},
                     {"max_angle_rad", rep.maxClosureAngle},
-                    {"frames_over_tolerance", rep.closureErrors.size()}};  // (frame, grasp) entries
+                    {"frames_over_tolerance", [&] {
+                       std::set<int> frames;
+                       for (const ClosureError& c : rep.closureErrors) frames.insert(c.frame);
+                       return frames.size();
+                     }()}};
     j["horizontal"] = {{"checked", rep.horizontalChecked},
                        {"max_tilt_rad", rep.maxTilt},
                        {"frames_over_tolerance", rep.tiltedFrames}};
