@@ -89,14 +89,16 @@ bool BodyWorld::chainCollides(int c, Chain chain) {
   return world_->anyCollision(mine, others, true);
 }
 
-bool BodyWorld::bodiesCollide(int c, const std::vector<int>& bodies) {
-  std::vector<GroupId> mine;
+bool BodyWorld::bodiesCollide(int c, const std::vector<int>& bodies, const std::vector<int>& except) {
+  std::vector<GroupId> mine, skip;
   for (int b : bodies) mine.push_back(groups_[c][b]);
+  for (int b : except) skip.push_back(groups_[c][b]);
   if (mine.empty()) return false;
   std::vector<GroupId> others;
   for (GroupId g : everything_)
-    if (std::find(mine.begin(), mine.end(), g) == mine.end()) others.push_back(g);
-  return world_->anyCollision(mine, others, false);
+    if (std::find(mine.begin(), mine.end(), g) == mine.end() && std::find(skip.begin(), skip.end(), g) == skip.end())
+      others.push_back(g);
+  return world_->anyCollision(mine, others, true);
 }
 
 }  // namespace porter::animation

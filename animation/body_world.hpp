@@ -36,9 +36,10 @@ public:
   bool chainCollides(int c, Chain chain);
   /// Bodies of character c in the given chain.
   const std::vector<int>& chainBodies(int c, Chain chain) const;
-  /// True when any of the given bodies of character c collides with anything but each other (TUNING asks this
-  /// of one arm). The bodies as placed now.
-  bool bodiesCollide(int c, const std::vector<int>& bodies);
+  /// True when any of the given bodies of character c collides with anything (each other too) but the bodies of c
+  /// in `except` (TUNING asks this of one arm, or of the spine leaving its own arms to the grasp chain). The
+  /// bodies as placed now.
+  bool bodiesCollide(int c, const std::vector<int>& bodies, const std::vector<int>& except = {});
 
   const Scene& scene() const { return scene_; }
 

@@ -47,8 +47,9 @@ BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const Coll
     if (placed != k) world.placeFrame(anim, k);
     placed = k;
     world.placeCharacter(c, q);
-    // Case 2 of §5.3: a collision left on another chain is the next block's business.
-    return !world.chainCollides(c, Chain::Adaptability);
+    // Case 2 of §5.3: a collision left on another chain is the next block's business, the spine against the
+    // character's own arms included (their swivel clears it afterwards).
+    return !world.bodiesCollide(c, world.chainBodies(c, Chain::Adaptability), world.chainBodies(c, Chain::Grasp));
   };
   p.slope = [&](int k) {
     double d = 1e-9;
