@@ -407,6 +407,11 @@ GltfDocument parseGlb(const std::vector<std::uint8_t>& b, const std::string& fil
   const Reader r(file, doc.json, bin);
   if (!r.has(doc.json, "asset") || r.text(doc.json["asset"], "version", "/asset", "") != "2.0")
     fail("/asset/version", "expected \"2.0\"");
+  // Required extensions change what the data mean (compressed or quantised meshes): refuse them by name.
+  const Json& required = r.array("extensionsRequired");
+  if (!required.empty())
+    fail("/extensionsRequired", "extension " + (required[0].is_string() ? required[0].get<std::string>() : "?") +
+                                    " is required and not supported");
   const Json& buffers = r.array("buffers");
   if (!buffers.empty()) {
     const std::size_t declared = r.count(r.object(buffers[0], "/buffers/0"), "byteLength", "/buffers/0", 0, true);

@@ -206,6 +206,9 @@ TEST_F(GltfReader, RefusesBrokenDocuments) {
   d["animations"][0]["channels"][0]["target"]["path"] = "colour";
   expectRefused(join(d, bin), "/animations/0/channels/0/target/path", "path");
   d = doc;
+  d["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+  expectRefused(join(d, bin), "KHR_draco_mesh_compression", "required extension");
+  d = doc;
   d["asset"]["version"] = "1.0";
   expectRefused(join(d, bin), "/asset/version", "asset version");
 
