@@ -20,6 +20,31 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+Shrug shrugOf(const Character& ch, const Arm& arm) {
+  const Model& m = ch.model;
+  const int clavicle = m.joint(arm.joints[0]).parent;  // body k is moved by joint k
+  Shrug best;
+  if (clavicle <= 0 || m.joint(clavicle).group != DofGroup::Grasp || m.joint(clavicle).type != JointType::Spherical)
+    return best;
+  const Joint& jc = m.joint(clavicle);
+  Data d(m);
+  forwardKinematics(m, d, ch.rest);
+  const double z0 = d.jointFrames[arm.joints[0]].translation().z();
+  double bestRise = 0;
+  for (int i = 0; i < jc.nq; ++i)
+    for (double sign : {-1.0, 1.0}) {
+      const double rest = ch.rest[jc.idxQ + i];
+      const double limit = sign > 0 ? jc.upper[i] : jc.lower[i];
+      if (!std::isfinite(limit) || sign * (limit - rest) <= 0) continue;
+      VecX q = ch.rest;
+      q[jc.idxQ + i] = limit;
+      forwardKinematics(m, d, q);
+      const double rise = d.jointFrames[arm.joints[0]].translation().z() - z0;
+      if (rise > bestRise) bestRise = rise, best = Shrug{clavicle, jc.idxQ + i, rest, limit - rest};
+    }
+  return best;
+}
+
 // Every length scales (stride included, as walking speed scales with leg length at the same Froude number —
 // to first order).
 std::vector<Clip> scaledLibrary(const std::vector<Clip>& library, double ratio) {
@@ -93,6 +118,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
     else robot = std::make_unique<RobotArmIK>(ch.model, *arm);
     IkOptions opt;
     Data d(ch.model);
+    const Shrug shrug = human ? shrugOf(ch, *arm) : Shrug{};
     for (int k = 0; k < n; ++k) {
       VecX& q = anim.characters[c][k];
       if (k > 0) {  // start from the previous frame's arm
@@ -102,8 +128,15 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
         }
       }
       const Pose target = anim.object[k] * g.frame;
-      const IkResult r = human ? human->solve(ch.model, q, Pose::Identity(), target, opt)
-                               : robot->solve(ch.model, q, Pose::Identity(), target, opt);
+      IkResult r = human ? human->solve(ch.model, q, Pose::Identity(), target, opt)
+                         : robot->solve(ch.model, q, Pose::Identity(), target, opt);
+      // The arm alone can't: shrug. The clavicle belongs to the grasp group too (§4.2); lifting it by steps
+      // of its range raises the shoulder a few centimetres, what the pelvis bob of a walk takes away.
+      for (int step = 1; human && !r.ok() && shrug.joint >= 0 && step <= magic::kShrugSteps; ++step) {
+        q[shrug.index] = shrug.rest + shrug.range * step / magic::kShrugSteps;
+        r = human->solve(ch.model, q, Pose::Identity(), target, opt);
+        if (!r.ok()) q[shrug.index] = shrug.rest;
+      }
       if (r.ok()) {
         if (human) opt.previousSwivel = r.swivel;
       } else {

@@ -16,6 +16,9 @@ namespace porter::animation {
 namespace magic {
 /// Stature of the mannequin the built-in motion library was generated on (data/characters/mannequin.json).
 constexpr double kLibraryStature = 1.75;
+/// When a mannequin's arm can't reach, the clavicle is lifted in this many steps of its range (the first that
+/// reaches is kept).
+constexpr int kShrugSteps = 4;
 }  // namespace magic
 
 struct GenerateReport {
@@ -32,6 +35,15 @@ std::vector<Clip> loadLibrary(const std::string& dir = "");
 
 /// The library walked by a mannequin `ratio` times the library's stature: every length scaled.
 std::vector<Clip> scaledLibrary(const std::vector<Clip>& library, double ratio);
+
+/// The clavicle coordinate that lifts the shoulder when the arm alone can't reach: of the shoulder's parent
+/// joint (a grasp-group spherical joint), the coordinate whose limit raises the shoulder most, with its rest
+/// value and its range from rest to that limit. joint = -1 when the arm has no such clavicle.
+struct Shrug {
+  int joint = -1, index = -1;  ///< joint, and index into q
+  double rest = 0, range = 0;  ///< radians
+};
+Shrug shrugOf(const Character& mannequin, const Arm& arm);
 
 /// The full animation of `trajectory`'s frames for the scene of `system`.
 Animation generateAnimation(const planner::ReducedSystem& system, const planner::Trajectory& trajectory,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "animation/generate_animation.hpp"
 #include "animation/ik/human_arm_ik.hpp"
@@ -41,8 +42,8 @@ double poseDistance(const Pose& a, const Pose& b) {
 /// Farthest-point selection: the pose farthest from the mean first, then repeatedly the one farthest from those
 /// kept, until every pose lies within `tolerance` of a kept one. The extremes of the gait come first, and they
 /// are the postures where a grasp at the edge of the reachable set fails.
-std::vector<Pose> spanningPostures(const std::vector<Pose>& all, double tolerance) {
-  std::vector<Pose> kept;
+std::vector<std::size_t> spanningPostures(const std::vector<Pose>& all, double tolerance) {
+  std::vector<std::size_t> kept;
   if (all.empty()) return kept;
   Vec3 mean = Vec3::Zero();
   for (const Pose& p : all) mean += p.translation();
@@ -50,14 +51,14 @@ std::vector<Pose> spanningPostures(const std::vector<Pose>& all, double toleranc
   std::size_t first = 0;
   for (std::size_t i = 1; i < all.size(); ++i)
     if ((all[i].translation() - mean).norm() > (all[first].translation() - mean).norm()) first = i;
-  kept.push_back(all[first]);
+  kept.push_back(first);
   std::vector<double> gap(all.size());
-  for (std::size_t i = 0; i < all.size(); ++i) gap[i] = poseDistance(all[i], kept.back());
+  for (std::size_t i = 0; i < all.size(); ++i) gap[i] = poseDistance(all[i], all[first]);
   for (;;) {
     const std::size_t far = static_cast<std::size_t>(std::max_element(gap.begin(), gap.end()) - gap.begin());
     if (gap[far] <= tolerance) return kept;
-    kept.push_back(all[far]);
-    for (std::size_t i = 0; i < all.size(); ++i) gap[i] = std::min(gap[i], poseDistance(all[i], kept.back()));
+    kept.push_back(far);
+    for (std::size_t i = 0; i < all.size(); ++i) gap[i] = std::min(gap[i], poseDistance(all[i], all[far]));
   }
 }
 
@@ -70,6 +71,7 @@ struct GraspFeasibility::Check {
   std::unique_ptr<HumanArmIK> human;
   std::unique_ptr<RobotArmIK> robot;
   std::vector<Pose> shoulders;   // mannequin: shoulder joint frame in the planar base frame, per kept posture
+  std::vector<Pose> shrugged;    // the same with the clavicle lifted (GENERATEANIMATION's fallback)
   Pose armBase;                  // robot: joint 1's frame in the planar base frame
   VecX near;                     // robot: rest arm angles (solveAll's tie-break only)
 };
@@ -100,16 +102,37 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
         controllers[c] = std::make_unique<LocomotionController>(
             ch, scaledLibrary(lib, ch.height / magic::kLibraryStature));
       const LocomotionController& lc = *controllers[c];
+      // Clips faster than the first one at or above the scene's v_max never get weight in the blend.
+      double vCap = std::numeric_limits<double>::infinity();
+      for (const LocomotionClip& lcl : lc.clips())
+        if (lcl.v >= scene.parameters.vMax - 1e-9) vCap = std::min(vCap, lcl.v);
       std::vector<Pose> all;
+      std::vector<VecX> configs;
       for (int i = 0; i < static_cast<int>(lc.clips().size()); ++i) {
+        if (lc.clips()[i].v > vCap + 1e-9) continue;
         const int phases = lc.clips()[i].standing ? 1 : options.phases;
-        for (int k = 0; k < phases; ++k)
-          all.push_back(check->human->shoulderFrame(
-              ch.model, lc.clipPose(i, static_cast<double>(k) / phases, Vec3::Zero()), Pose::Identity()));
+        for (int k = 0; k < phases; ++k) {
+          configs.push_back(lc.clipPose(i, static_cast<double>(k) / phases, Vec3::Zero()));
+          all.push_back(check->human->shoulderFrame(ch.model, configs.back(), Pose::Identity()));
+        }
       }
-      check->shoulders = spanningPostures(all, options.postureTolerance);
+      // GENERATEANIMATION shrugs when the arm alone can't reach: so may the test, by the whole range.
+      const Shrug shrug = shrugOf(ch, *arm);
+      for (std::size_t i : spanningPostures(all, options.postureTolerance)) {
+        check->shoulders.push_back(all[i]);
+        VecX q = configs[i];
+        if (shrug.joint >= 0) q[shrug.index] = shrug.rest + shrug.range;
+        check->shrugged.push_back(check->human->shoulderFrame(ch.model, q, Pose::Identity()));
+      }
     } else {
-      check->robot = std::make_unique<RobotArmIK>(ch.model, *arm);
+      try {
+        check->robot = std::make_unique<RobotArmIK>(ch.model, *arm);
+      } catch (const Error&) {
+        // An arm the analytic 6R IK doesn't fit (a plugin's): asking a numerical IK per sample is too slow, so
+        // that grasp is left unchecked (postures() is 0).
+        checks_.push_back(std::move(check));
+        continue;
+      }
       VecX q = ch.rest;
       q.segment<3>(ch.model.joint(0).idxQ).setZero();
       check->armBase = check->robot->armBase(ch.model, q, Pose::Identity());
@@ -124,13 +147,13 @@ GraspFeasibility::~GraspFeasibility() = default;
 
 int GraspFeasibility::postures(int grasp) const {
   const Check& c = *checks_.at(grasp);
-  return c.human ? static_cast<int>(c.shoulders.size()) : 1;
+  return c.human ? static_cast<int>(c.shoulders.size()) : c.robot ? 1 : 0;
 }
 
 bool GraspFeasibility::closes(const Check& c, const Pose& object, const Vec3& base, int posture) const {
   const Pose target = basePose(base).inverse() * object * c.grasp;  // in the planar base frame
   if (c.robot) return !c.robot->solveAll(c.armBase, target, c.near).empty();
-  return c.human->reachable(c.shoulders[posture], target);
+  return c.human->reachable(c.shoulders[posture], target) || c.human->reachable(c.shrugged[posture], target);
 }
 
 namespace {

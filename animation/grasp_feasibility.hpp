@@ -3,8 +3,10 @@
 // object placements that no arm posture reaches within its joint limits, and GENERATEANIMATION then cannot
 // close the loop. This test keeps a reduced configuration only when the analytic IK of every arm (Tolani's
 // 7-DOF arm for mannequins, the 6R arm for robots) reaches its grasp frame, for a set of walking postures of
-// each mannequin taken from the motion library (the pelvis bob, sway and trunk of every clip over its gait
-// cycle) and with the arm's joint limits narrowed by a margin, so that the blended animation closes too.
+// each mannequin taken from the motion library (the pelvis bob, sway and trunk of every clip the scene's v_max
+// can blend, over its gait cycle; a few farthest-apart ones kept), with the arm's joint limits narrowed by a
+// margin so that the blended postures in between close too. Like GENERATEANIMATION, a posture may lift the
+// clavicle (shrugOf) when the arm alone falls short.
 // It is installed into the planner through planner::ConfigurationFilter; the planner knows nothing of arms.
 #include <memory>
 #include <vector>
@@ -45,7 +47,7 @@ public:
   bool operator()(const VecX& reduced) const;
   /// Number of (grasp, posture) pairs that fail; 0 exactly when operator() is true.
   int failures(const VecX& reduced) const;
-  /// Postures kept for grasp g (1 for robots).
+  /// Postures kept for grasp g (1 for robots; 0 for a robot arm the analytic IK doesn't fit, left unchecked).
   int postures(int grasp) const;
 
 private:

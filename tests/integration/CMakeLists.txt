@@ -6,8 +6,9 @@ add_executable(porter_integration_tests
   test_cli_verify.cpp
   test_stage_plan.cpp
   test_pipeline.cpp
+  test_grasp_closure.cpp
 )
-target_link_libraries(porter_integration_tests PRIVATE porter_planner GTest::gtest_main)
+target_link_libraries(porter_integration_tests PRIVATE porter_animation GTest::gtest_main)
 target_compile_definitions(porter_integration_tests PRIVATE
   PORTER_BIN="$<TARGET_FILE:porter>" PORTER_DATA_DIR="${PORTER_DATA_DIR}" PORTER_SHARED_DIR="${PORTER_SHARED_DIR}"
   PORTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

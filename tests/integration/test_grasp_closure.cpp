@@ -1,0 +1,120 @@
+// GENERATEANIMATION closes every grasp on every frame (§5.2; closure at most 1 mm, no IK failure) when stage I
+// keeps only configurations whose grasps the arms' IK reaches (animation/grasp_feasibility.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "animation/generate_animation.hpp"
+#include "animation/grasp_feasibility.hpp"
+#include "core/error.hpp"
+#include "core/kinematics.hpp"
+#include "core/scene_json.hpp"
+#include "planner/path_planning.hpp"
+
+using namespace porter;
+using namespace porter::animation;
+using namespace porter::planner;
+
+namespace {
+
+Scene scene(const std::string& name) { return loadScene(std::string(PORTER_DATA_DIR) + "/scenes/" + name + ".json"); }
+
+const std::vector<Clip>& library() {
+  static const std::vector<Clip> lib = loadLibrary();
+  return lib;
+}
+
+void closesEveryFrame(const std::string& name, std::uint64_t seed) {
+  const Scene s = scene(name);
+  PathPlanningOptions o;
+  o.seed = seed;
+  o.configurationFilter = makeGraspFeasibilityFilter(s, library());
+  PathPlanning plan(s, o);
+  plan.learn();
+  ASSERT_TRUE(plan.computePath()) << name << ": " << plan.reason();
+  EXPECT_GT(plan.space().filterChecks(), 0u);
+  const Trajectory& t = plan.sample();
+  GenerateReport rep;
+  const Animation anim = generateAnimation(plan.space().system(), t, library(), rep);
+  ASSERT_EQ(anim.object.size(), t.frames.size());
+  EXPECT_EQ(rep.ikFailures, 0) << name;
+  EXPECT_LE(rep.closureErrorMax, 1e-3) << name;
+  EXPECT_LE(rep.closureAngleMax, 1e-3) << name;
+  std::cout << "[ " << name << " seed " << seed << " ] frames " << t.frames.size() << ", closure "
+            << rep.closureErrorMax << " m, filter refused " << plan.space().filterRejections() << " of "
+            << plan.space().filterChecks() << ", foot sliding " << rep.footSlidingPerStep << " m/step\n";
+}
+
+}  // namespace
+
+TEST(GraspClosure, Office) { closesEveryFrame("office", 1); }
+TEST(GraspClosure, Workout) { closesEveryFrame("workout", 2); }
+TEST(GraspClosure, Columns) { closesEveryFrame("columns", 1); }
+TEST(GraspClosure, LivingRoom) { closesEveryFrame("living_room", 1); }
+
+TEST(GraspFeasibility, StartAndGoalOfEveryScenePass) {
+  // Planning starts from the user's configurations: the test must accept them, margin included.
+  for (const char* name : {"office", "workout", "columns", "living_room", "factory"}) {
+    const Scene s = scene(name);
+    const GraspFeasibility f(s, library());
+    EXPECT_EQ(f.failures(toReducedVector(s, s.start)), 0) << name << " start";
+    EXPECT_EQ(f.failures(toReducedVector(s, s.goal)), 0) << name << " goal";
+  }
+}
+
+TEST(GraspFeasibility, FewPosturesStandForTheWholeGait) {
+  // Configurations the default test accepts (a few spanning postures, limits narrowed) close from every
+  // posture of every clip at 16 phases with the real limits; and the margin refuses few that would close.
+  for (const char* name : {"office", "living_room"}) {
+    const Scene s = scene(name);
+    const GraspFeasibility f(s, library());
+    GraspFeasibilityOptions every;
+    every.limitMargin = 0;
+    every.postureTolerance = 0;
+    every.phases = 16;
+    const GraspFeasibility full(s, library(), every);
+    EXPECT_LT(f.postures(0), full.postures(0));
+    ReducedSpace space(s);
+    Rng rng(7);
+    int accepted = 0, closes = 0, unsound = 0;
+    for (int i = 0; i < 2000; ++i) {
+      const VecX q = space.sample(rng);
+      if (!space.cooperative().satisfied(q)) continue;
+      const bool a = f(q), b = full(q);
+      EXPECT_EQ(a, f.failures(q) == 0);
+      accepted += a;
+      closes += b;
+      unsound += a && !b;
+    }
+    EXPECT_EQ(unsound, 0) << name;
+    EXPECT_GT(closes, 100) << name;
+    EXPECT_GT(accepted, 0.8 * closes) << name;
+    std::cout << "[ " << name << " ] postures " << f.postures(0) << " of " << full.postures(0) << ", accepted "
+              << accepted << ", close from every posture " << closes << "\n";
+  }
+}
+
+TEST(GraspFeasibility, ShrugLiftsEitherShoulder) {
+  const Scene s = scene("office");
+  const Character& ch = *s.characters[0].character;
+  for (const Arm& arm : ch.arms) {
+    const Shrug sh = shrugOf(ch, arm);
+    ASSERT_GE(sh.joint, 0) << arm.name;
+    EXPECT_EQ(sh.joint, ch.model.joint(arm.joints[0]).parent) << arm.name;
+    EXPECT_GT(std::abs(sh.range), 0.05) << arm.name;
+    Data d(ch.model);
+    forwardKinematics(ch.model, d, ch.rest);
+    const double z0 = d.jointFrames[arm.joints[0]].translation().z();
+    VecX q = ch.rest;
+    q[sh.index] = sh.rest + sh.range;
+    forwardKinematics(ch.model, d, q);
+    EXPECT_GT(d.jointFrames[arm.joints[0]].translation().z() - z0, 0.01) << arm.name;
+  }
+}
+
+TEST(GraspFeasibility, RefusesAConfigurationSizeOfAnotherScene) {
+  const Scene s = scene("office");
+  const GraspFeasibility f(s, library());
+  EXPECT_THROW(f(VecX::Zero(3)), Error);
+}
