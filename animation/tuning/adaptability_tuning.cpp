@@ -41,6 +41,7 @@ BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const Coll
   p.numFrames = n;
   p.first = block.first;
   p.last = block.last;
+  p.requireFullBlend = false;  // a posture the arms can't follow all the way may still clear the head part-way
   int placed = -1;  // the frame whose other characters and object are in the world now
   p.feasible = [&](int k, double a) {
     if (!blend(k, a, q)) return false;

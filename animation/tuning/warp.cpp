@@ -47,7 +47,7 @@ WarpResult solveWarp(const WarpProblem& p) {
   // Case 1 of §5.3: the modified block itself (alpha = 1) must be free of collisions on the chain, or the
   // candidate is rejected before any warping; one check per frame.
   int failsAtOne = 0;
-  for (int k = p.first; k <= p.last; ++k)
+  for (int k = p.first; k <= p.last && p.requireFullBlend; ++k)
     if (!p.feasible(k, 1.0) && ++failsAtOne > maxUnsolved) {
       r.badFrame = k;
       return r;

@@ -28,6 +28,10 @@ struct WarpProblem {
   /// Frames of the block with no acceptable alpha are left as they are (another method will take them) instead
   /// of failing the warp, up to this fraction of the block's frames; 0: every frame must be cleared.
   double maxUnsolvedFraction = 0;
+  /// Case 1 of §5.3 taken literally: reject the candidate unless the modified block itself (alpha = 1) is
+  /// acceptable on every frame it must clear. Cheap (one check a frame); off where a candidate too far to close
+  /// its loops at alpha = 1 may still clear the block part-way (the spine, the arms re-closed above it).
+  bool requireFullBlend = true;
 };
 
 struct WarpResult {
