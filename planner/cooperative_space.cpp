@@ -22,7 +22,13 @@ CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
     if (c < 0) throw Error(s.sourceFile, "/object/grasps/" + std::to_string(k), "unknown character " + g.character);
     const Arm* arm = findArm(sys.character(c), g.arm);
     if (!arm) throw Error(s.sourceFile, "/object/grasps/" + std::to_string(k), "unknown arm " + g.arm);
-    carriers_[c].holds.push_back({k, arm});
+    Hold h{k, arm};
+    h.point = g.frame.translation();
+    h.minSq = arm->minReach * arm->minReach;
+    h.maxSq = arm->maxReach * arm->maxReach;
+    h.cosHalf = std::cos(arm->coneHalfAngle);
+    h.axis = arm->coneAxis.normalized();
+    carriers_[c].holds.push_back(h);
   }
   const VecX start = toReducedVector(s, s.start);
   const Pose obj = sys.objectPose(start);
@@ -62,26 +68,32 @@ CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
     }
 }
 
-bool CooperativeSpace::carrierOk(const VecX& q, int c, const Pose& object) const {
-  const Scene& s = sys_.scene();
-  const Vec3 b = sys_.base(q, c);
-  const double heading = wrapAngle(b.z() - yawOfPose(object));
+bool CooperativeSpace::carrierOk(const Vec3& b, int c, const Pose& object, double objectYaw) const {
+  const double heading = wrapAngle(b.z() - objectYaw);
   if (std::abs(wrapAngle(heading - carriers_[c].relative.z())) > magic::kHeadingTolerance) return false;
+  const double cs = std::cos(b.z()), sn = std::sin(b.z());
   for (const Hold& h : carriers_[c].holds) {
-    const Vec3 g = (object * s.object.grasps[h.grasp].frame).translation();
-    if (!checkShell(*h.arm, b, g).inside) return false;
+    // checkShell (core/scene_check) without its pose inverse and acos: the grasp in the base's frame, then the
+    // squared distance from the shoulder and the cone's cosine.
+    const Vec3 g = object * h.point;
+    const double wx = g.x() - b.x(), wy = g.y() - b.y();
+    const Vec3 d = Vec3(cs * wx + sn * wy, -sn * wx + cs * wy, g.z()) - h.arm->shoulderInBase;
+    const double r2 = d.squaredNorm();
+    if (r2 < h.minSq || r2 > h.maxSq) return false;
+    if (d.dot(h.axis) < h.cosHalf * std::sqrt(r2)) return false;
   }
   return true;
 }
 
 bool CooperativeSpace::satisfied(const VecX& q) const {
-  const Pose object = sys_.objectPose(q);
   for (const LinkExtension& l : links_) {
     const double d = (sys_.base(q, l.a).head<2>() - sys_.base(q, l.b).head<2>()).norm();
     if (d < l.minDistance || d > l.maxDistance) return false;
   }
+  const Pose object = sys_.objectPose(q);
+  const double yaw = yawOfPose(object);
   for (int c = 0; c < sys_.numCharacters(); ++c)
-    if (!carrierOk(q, c, object)) return false;
+    if (!carrierOk(sys_.base(q, c), c, object, yaw)) return false;
   return true;
 }
 
@@ -89,14 +101,12 @@ bool CooperativeSpace::sampleBase(Rng& rng, const VecX& q, int c, Vec3& base) co
   const Pose object = sys_.objectPose(q);
   const double yaw = yawOfPose(object);
   const Vec3& rel = carriers_[c].relative;
-  VecX trial = q;
   for (int t = 0; t < magic::kBaseTries; ++t) {
     const Vec3 local(rel.x() + rng.uniform(-magic::kPlacementSpread, magic::kPlacementSpread),
                      rel.y() + rng.uniform(-magic::kPlacementSpread, magic::kPlacementSpread), 0);
     const Vec3 w = object * local;
     base = Vec3(w.x(), w.y(), wrapAngle(yaw + rel.z() + rng.uniform(-1, 1) * magic::kHeadingJitter));
-    trial.segment<3>(sys_.baseIndex(c)) = base;
-    if (carrierOk(trial, c, object)) return true;
+    if (carrierOk(base, c, object, yaw)) return true;
   }
   return false;
 }

@@ -64,6 +64,11 @@ private:
   struct Hold {
     int grasp;       ///< index in scene.object.grasps
     const Arm* arm;
+    // The shell of checkShell, precomputed: the grasp point in the object's frame, squared radii and the cosine
+    // of the cone's half-angle (the validity test is in the inner loop of every sample and local path).
+    Vec3 point = Vec3::Zero();
+    double minSq = 0, maxSq = 0, cosHalf = -1;
+    Vec3 axis = Vec3::UnitX();
   };
   struct Carrier {
     std::vector<Hold> holds;
@@ -71,7 +76,7 @@ private:
   };
   bool sampleBase(Rng& rng, const VecX& q, int c, Vec3& base) const;
   bool placeBases(Rng& rng, VecX& q) const;
-  bool carrierOk(const VecX& q, int c, const Pose& object) const;
+  bool carrierOk(const Vec3& base, int c, const Pose& object, double objectYaw) const;
 
   const ReducedSystem& sys_;
   std::vector<Carrier> carriers_;

@@ -169,10 +169,13 @@ GuidePath search(ReducedSpace& space, const Search& how) {
   // lattice is what a nonholonomic group can't do, so instead of aiming at the goal the trees meet: a new node is
   // joined by one local path to a node of the other tree in the same lattice cell. Nodes keep their own
   // configuration and parent, so the chain handed back is made of the very local paths that were checked.
+  // Steps are checked lazily while searching (every kGuideLazyStep metres) and at the scene's resolution once a
+  // chain is about to be handed back; a step that fails then kills its node and everything grown from it.
   struct Node {
     VecX q;
     int parent;
     double g;
+    int checked = 0;  ///< the step from the parent: 0 checked lazily, 1 at full resolution, -1 invalid
   };
   struct Tree {
     bool backward = false;
@@ -189,12 +192,28 @@ GuidePath search(ReducedSpace& space, const Search& how) {
     tr.backward = t == 1;
     tr.root = tr.backward ? goal : start;
     tr.target = tr.backward ? start : goal;
-    tr.nodes.push_back({tr.root, -1, 0.0});
+    tr.nodes.push_back({tr.root, -1, 0.0, 1});
     tr.best[keyOf(tr.root)] = 0;
     tr.columns[column(keyOf(tr.root))].push_back(0);
     tr.open.push({how.greed * heuristic(tr.root, tr.target), 0});
   }
   GuidePath out;
+  auto alive = [&](const Tree& tr, int i) {
+    for (; i >= 0; i = tr.nodes[i].parent)
+      if (tr.nodes[i].checked < 0) return false;
+    return true;
+  };
+  auto verify = [&](Tree& tr, int i) {
+    for (; i >= 0 && tr.nodes[i].parent >= 0; i = tr.nodes[i].parent) {
+      Node& n = tr.nodes[i];
+      if (n.checked == 0) {
+        const VecX& p = tr.nodes[n.parent].q;
+        n.checked = (tr.backward ? space.checkMotion(n.q, p) : space.checkMotion(p, n.q)) ? 1 : -1;
+      }
+      if (n.checked < 0) return false;
+    }
+    return true;
+  };
   auto branch = [](const Tree& tr, int i) {
     std::vector<VecX> r;
     for (; i >= 0; i = tr.nodes[i].parent) r.push_back(tr.nodes[i].q);
@@ -203,8 +222,8 @@ GuidePath search(ReducedSpace& space, const Search& how) {
   // Joins node i of tree a to one of the nearest nodes of the other tree in the cells around k (a cell apart in
   // position and height, two in heading); true, with `out` filled, on success.
   auto meet = [&](int a, int i, const Key& k) {
-    const Tree& ta = trees[a];
-    const Tree& tb = trees[1 - a];
+    Tree& ta = trees[a];
+    Tree& tb = trees[1 - a];
     const VecX& qa = ta.nodes[i].q;
     std::vector<std::pair<double, int>> near;
     for (int dx = -1; dx <= 1; ++dx)
@@ -229,6 +248,8 @@ GuidePath search(ReducedSpace& space, const Search& how) {
     for (const auto& [d, j] : near) {
       const VecX& qb = tb.nodes[j].q;
       if (!(ta.backward ? space.checkMotion(qb, qa) : space.checkMotion(qa, qb))) continue;
+      if (!verify(ta, i)) return false;
+      if (!verify(tb, j)) continue;
       std::vector<VecX> fwd = branch(trees[0], ta.backward ? j : i);
       const std::vector<VecX> bwd = branch(trees[1], ta.backward ? i : j);
       std::reverse(fwd.begin(), fwd.end());
@@ -257,10 +278,11 @@ GuidePath search(ReducedSpace& space, const Search& how) {
     const double g = tr.nodes[i].g;
     const Key k = keyOf(q);
     if (tr.best[k] < g - 1e-12) continue;  // its cell was reached more cheaply since
+    if (!alive(tr, i)) continue;
     ++out.expansions;
     if (nearGoal >= 0 && out.expansions - nearGoalAt > magic::kGuideMeetExpansions) break;
     if (t == 0 && nearGoal < 0 && (q.head<3>() - goal.head<3>()).norm() < magic::kGuideNearGoal &&
-        std::abs(wrapAngle(sys.yaw(q) - sys.yaw(goal))) < magic::kGuideNearGoal)
+        std::abs(wrapAngle(sys.yaw(q) - sys.yaw(goal))) < magic::kGuideNearGoal && verify(tr, i))
       nearGoal = i, nearGoalAt = out.expansions;
     if (nearGoal >= 0 && !how.meet) break;
     for (double dpsi : turns)
@@ -275,7 +297,10 @@ GuidePath search(ReducedSpace& space, const Search& how) {
             if (n == k) break;
             auto it = tr.best.find(n);
             if (it != tr.best.end() && it->second <= gn) break;
-            if (!space.isValid(qn) || !(tr.backward ? space.checkMotion(qn, q) : space.checkMotion(q, qn))) continue;
+            if (!space.isValid(qn)) continue;
+            if (!(tr.backward ? space.checkMotionAt(qn, q, magic::kGuideLazyStep)
+                              : space.checkMotionAt(q, qn, magic::kGuideLazyStep)))
+              continue;
             tr.best[n] = gn;
             tr.nodes.push_back({qn, i, gn});
             const int ni = static_cast<int>(tr.nodes.size()) - 1;

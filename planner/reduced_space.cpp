@@ -77,16 +77,18 @@ double ReducedSpace::pathLength(const VecX& a, const VecX& b) const { return cac
 
 VecX ReducedSpace::interpolate(const VecX& a, const VecX& b, double t) const { return cached(a, b).eval(t); }
 
-int ReducedSpace::resolutionSteps(double length) const {
-  const double step = scene_.parameters.collisionStep > 0 ? scene_.parameters.collisionStep : 0.02;
+int ReducedSpace::resolutionSteps(double length, double step) const {
+  if (!(step > 0)) step = scene_.parameters.collisionStep > 0 ? scene_.parameters.collisionStep : 0.02;
   return std::max(1, static_cast<int>(std::ceil(length / step)));
 }
 
-bool ReducedSpace::checkMotion(const VecX& a, const VecX& b) {
+bool ReducedSpace::checkMotion(const VecX& a, const VecX& b) { return checkMotionAt(a, b, 0); }
+
+bool ReducedSpace::checkMotionAt(const VecX& a, const VecX& b, double step) {
   if (!sys_.forwardFeasible(a, b)) return false;
   const CompositePath path(sys_, a, b);
   if (path.tooSharpForMannequins()) return false;
-  const int n = resolutionSteps(path.length());
+  const int n = resolutionSteps(path.length(), step);
   // Check the interior points coarse to fine (bisection order): a blocked path is found after few checks.
   for (int stride = 1 << static_cast<int>(std::ceil(std::log2(std::max(2, n)))); stride >= 1; stride /= 2)
     for (int i = stride; i < n; i += stride) {

@@ -55,8 +55,11 @@ public:
   std::uint64_t filterRejections() const { return filterRejections_; }
   /// Why q is invalid, in words (empty when valid); for reports and the studio.
   std::string whyInvalid(const VecX& q);
-  /// Number of configurations a local path of this length is checked at.
-  int resolutionSteps(double length) const;
+  /// Number of configurations a local path of this length is checked at (step: metres between them; 0: the
+  /// scene's collision step).
+  int resolutionSteps(double length, double step = 0) const;
+  /// checkMotion at a coarser step than the scene's (a search that verifies its answer at the full resolution).
+  bool checkMotionAt(const VecX& a, const VecX& b, double step);
 
 private:
   bool collisionFree(const VecX& q);

@@ -1,5 +1,6 @@
 // RRT-Connect (Kuffner and LaValle 2000): two trees, from the start and from the goal, grown towards random
-// samples and towards each other. A single-query planner: learn() does nothing, query() grows the trees.
+// samples and towards each other. A single-query planner: learn() does nothing, query() grows the trees (after
+// trying the guide path the roadmap may have been seeded with).
 #include <algorithm>
 
 #include "planner/planner.hpp"
@@ -21,6 +22,15 @@ public:
       r.reason = std::string("the ") + (space_.isValid(start) ? "goal" : "start") +
                  " configuration is not valid (collision or constraint)";
       return r;
+    }
+    // A roadmap seeded with a guide path (Planner::seed) is searched first, without learning more: the guide is
+    // the one piece of prior knowledge every planner here shares. The trees start afresh when it doesn't connect.
+    if (roadmap_.numNodes() > 0) {
+      const int budget = options_.maxQueryIterations;
+      options_.maxQueryIterations = 0;
+      QueryResult seeded = Planner::query(start, goal, stop);
+      options_.maxQueryIterations = budget;
+      if (seeded.success) return seeded;
     }
     roadmap_ = Roadmap();
     tree_.clear();
