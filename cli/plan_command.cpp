@@ -10,6 +10,7 @@
 #include "core/scene_json.hpp"
 #include "animation/export/bvh_export.hpp"
 #include "animation/export/gltf_export.hpp"
+#include "animation/grasp_feasibility.hpp"
 #include "animation/pipeline.hpp"
 
 namespace porter::cli {
@@ -45,6 +46,8 @@ int runPlan(const std::vector<std::string>& args) {
   if (po.fps < 0) throw Error("--fps must be positive");
 
   const Scene scene = loadScene(file);
+  // Stage I keeps only configurations whose grasps the arms' IK closes (animation/grasp_feasibility.hpp).
+  po.planning.configurationFilter = animation::makeGraspFeasibilityFilter(scene, animation::loadLibrary(po.motions));
   animation::Pipeline pipe(scene, po);
   bool ok = false;
   if (stage == "tune") {
