@@ -33,9 +33,11 @@ using Allocator = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 
 class OmplPlanner final : public planner::Planner {
 public:
+  /// directed: the planner checks each motion in the direction its path uses it (RRTConnect's two trees,
+  /// KPIECE1's one tree); the others' edges are undirected and are checked both ways on asymmetric spaces.
   OmplPlanner(planner::Space& space, std::uint64_t seed, const planner::PlannerOptions& options, std::string kind,
-              Allocator alloc)
-      : Planner(space, seed, options), kind_(std::move(kind)), alloc_(std::move(alloc)) {}
+              Allocator alloc, bool directed)
+      : Planner(space, seed, options), kind_(std::move(kind)), alloc_(std::move(alloc)), directed_(directed) {}
 
   std::string name() const override { return "ompl:" + kind_; }
   /// OMPL's planners learn inside solve(); there is no separate learning phase.
@@ -50,7 +52,7 @@ public:
         return r;
       }
     }
-    const ob::SpaceInformationPtr si = makeSpaceInformation(space_, rng_);
+    const ob::SpaceInformationPtr si = makeSpaceInformation(space_, rng_, !directed_);
     const auto& adapter = static_cast<const SpaceAdapter&>(*si->getStateSpace());
     ob::ScopedState<> s(si), g(si);
     adapter.fromVec(start, s.get());
@@ -113,6 +115,7 @@ public:
 private:
   std::string kind_;
   Allocator alloc_;
+  bool directed_;
 };
 
 template <class P>
@@ -123,16 +126,21 @@ Allocator allocator() {
 void init(PluginHost& host) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress lines would mix with Porter's output
   ompl::RNG::setSeed(1);  // OMPL's own choices (not the samples) repeat from run to run
-  const std::vector<std::pair<std::string, Allocator>> planners = {
-      {"RRTConnect", allocator<og::RRTConnect>()}, {"PRM", allocator<og::PRM>()},
-      {"LazyPRM", allocator<og::LazyPRM>()},       {"LBKPIECE1", allocator<og::LBKPIECE1>()},
-      {"KPIECE1", allocator<og::KPIECE1>()},       {"BiEST", allocator<og::BiEST>()},
-      {"SPARS", allocator<og::SPARS>()},
+  struct Entry {
+    const char* kind;
+    Allocator alloc;
+    bool directed;
   };
-  for (const auto& [kind, alloc] : planners) {
-    host.registerPlanner("ompl:" + kind, [kind = kind, alloc = alloc](planner::Space& s, std::uint64_t seed,
-                                                                       const planner::PlannerOptions& o) {
-      return std::make_unique<OmplPlanner>(s, seed, o, kind, alloc);
+  const std::vector<Entry> planners = {
+      {"RRTConnect", allocator<og::RRTConnect>(), true}, {"PRM", allocator<og::PRM>(), false},
+      {"LazyPRM", allocator<og::LazyPRM>(), false},      {"LBKPIECE1", allocator<og::LBKPIECE1>(), false},
+      {"KPIECE1", allocator<og::KPIECE1>(), true},       {"BiEST", allocator<og::BiEST>(), false},
+      {"SPARS", allocator<og::SPARS>(), false},
+  };
+  for (const Entry& e : planners) {
+    host.registerPlanner("ompl:" + std::string(e.kind), [e](planner::Space& s, std::uint64_t seed,
+                                                          const planner::PlannerOptions& o) {
+      return std::make_unique<OmplPlanner>(s, seed, o, e.kind, e.alloc, e.directed);
     });
   }
 }

@@ -57,13 +57,15 @@ private:
 
 class Motion final : public ob::MotionValidator {
 public:
-  Motion(const ob::SpaceInformationPtr& si, const SpaceAdapter& s) : ob::MotionValidator(si), s_(s) {}
+  Motion(const ob::SpaceInformationPtr& si, const SpaceAdapter& s, bool bothWays)
+      : ob::MotionValidator(si), s_(s), bothWays_(bothWays) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
-    return s_.space().checkMotion(s_.toVec(a), s_.toVec(b));
+    const VecX qa = s_.toVec(a), qb = s_.toVec(b);
+    return s_.space().checkMotion(qa, qb) && (!bothWays_ || s_.space().checkMotion(qb, qa));
   }
   bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& lastValid) const override {
     const VecX qa = s_.toVec(a), qb = s_.toVec(b);
-    if (s_.space().checkMotion(qa, qb)) return true;
+    if (s_.space().checkMotion(qa, qb) && (!bothWays_ || s_.space().checkMotion(qb, qa))) return true;
     // The Space only answers for whole local paths: the last valid point is found on the same path, checking
     // the path up to each step.
     double last = 0;
@@ -80,6 +82,7 @@ public:
 
 private:
   const SpaceAdapter& s_;
+  bool bothWays_;
 };
 
 }  // namespace
@@ -130,11 +133,11 @@ void SpaceAdapter::registerProjections() {
   registerDefaultProjection(std::make_shared<Projection>(this, lowSample_, highSample_));
 }
 
-ob::SpaceInformationPtr makeSpaceInformation(planner::Space& space, Rng& rng) {
+ob::SpaceInformationPtr makeSpaceInformation(planner::Space& space, Rng& rng, bool bothWays) {
   auto adapter = std::make_shared<SpaceAdapter>(space, rng);
   auto si = std::make_shared<ob::SpaceInformation>(adapter);
   si->setStateValidityChecker(std::make_shared<Validity>(si, *adapter));
-  si->setMotionValidator(std::make_shared<Motion>(si, *adapter));
+  si->setMotionValidator(std::make_shared<Motion>(si, *adapter, bothWays && !space.symmetric()));
   si->setup();
   return si;
 }

@@ -56,7 +56,9 @@ private:
   VecX lowSample_, highSample_;
 };
 
-/// Builds the space information (state space, validity checker, motion validator) of a Space.
-ob::SpaceInformationPtr makeSpaceInformation(planner::Space& space, Rng& rng);
+/// Builds the space information (state space, validity checker, motion validator) of a Space. bothWays: a
+/// motion is valid only when the local paths both ways are (for planners whose edges are undirected, on a
+/// space that is not symmetric: forward-only walkers).
+ob::SpaceInformationPtr makeSpaceInformation(planner::Space& space, Rng& rng, bool bothWays = false);
 
 }  // namespace porter::plugins::ompl_planners

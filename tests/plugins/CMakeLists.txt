@@ -23,3 +23,17 @@ if(TARGET ompl_planners)
   add_dependencies(porter_unit_plugins ompl_planners)
 endif()
 gtest_discover_tests(porter_unit_plugins DISCOVERY_MODE PRE_TEST)
+
+# The real `porter` binary with the plugins (and the broken fixtures through PORTER_PLUGIN_PATH).
+add_executable(porter_plugins_cli_tests test_cli_plugins.cpp ${PROJECT_SOURCE_DIR}/tests/integration/cli_runner.cpp)
+target_include_directories(porter_plugins_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+target_link_libraries(porter_plugins_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(porter_plugins_cli_tests PRIVATE PORTER_BIN="$<TARGET_FILE:porter>"
+  PORTER_DATA_DIR="${PORTER_DATA_DIR}" PORTER_TEST_PLUGIN_DIR="${PORTER_TEST_PLUGIN_DIR}"
+  PORTER_HAVE_OMPL=$<TARGET_EXISTS:ompl_planners>)
+add_dependencies(porter_plugins_cli_tests porter urdf_character test_wrong_version_plugin test_failing_plugin
+  test_not_a_plugin)
+if(TARGET ompl_planners)
+  add_dependencies(porter_plugins_cli_tests ompl_planners)
+endif()
+gtest_discover_tests(porter_plugins_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
