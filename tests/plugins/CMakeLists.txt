@@ -1,3 +1,6 @@
+if(NOT PORTER_BUILD_PLUGINS)
+  return()  # the tests below load the shipped plugins
+endif()
 # Plugin tests: broken plugins (another API version, a failing init, no entry points) in a fixture directory of
 # their own, so that `porter` only sees them when a test points PORTER_PLUGIN_PATH there.
 set(PORTER_TEST_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
