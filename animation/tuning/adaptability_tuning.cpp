@@ -5,8 +5,10 @@
 
 namespace porter::animation::tuning {
 
-BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const CollisionBlock& block,
-                                   const GraspLoops& loops, Rng& rng, const TuningOptions& options) {
+namespace {
+
+BlockOutcome tuneWhole(BodyWorld& world, Animation& anim, const CollisionBlock& block, const GraspLoops& loops,
+                       Rng& rng, const TuningOptions& options, int stayFirst, int stayLast) {
   BlockOutcome out;
   const Scene& scene = world.scene();
   const int c = block.character;
@@ -42,6 +44,7 @@ BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const Coll
   p.first = block.first;
   p.last = block.last;
   p.requireFullBlend = false;  // a posture the arms can't follow all the way may still clear the head part-way
+  if (stayFirst <= stayLast) p.mayStayColliding = [&](int k) { return k >= stayFirst && k <= stayLast; };
   int placed = -1;  // the frame whose other characters and object are in the world now
   p.feasible = [&](int k, double a) {
     if (!blend(k, a, q)) return false;
@@ -101,6 +104,59 @@ BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const Coll
   out.firstChanged = best.lo;
   out.lastChanged = best.hi;
   return out;
+}
+
+// Tunes `block`, letting frames [stayFirst, stayLast] (after it) stay colliding; splits on failure.
+BlockOutcome tuneSplit(BodyWorld& world, Animation& anim, const CollisionBlock& block, const GraspLoops& loops,
+                       Rng& rng, const TuningOptions& options, int stayFirst, int stayLast, int depth) {
+  BlockOutcome out = tuneWhole(world, anim, block, loops, rng, options, stayFirst, stayLast);
+  if (out.ok || block.size() < magic::kSplitBelow || depth >= magic::kSplitDepth) return out;
+  // One posture for the whole block may not exist when the body moves under the obstacle (the head must dip
+  // back while entering and forward while leaving): the halves get a posture each, the first warped while the
+  // second may still collide, then the second warped from the first's result.
+  const Animation untouched = anim;
+  const int mid = (block.first + block.last) / 2;
+  CollisionBlock a = block, b = block;
+  a.last = mid;
+  b.first = mid + 1;
+  const int stay = stayFirst <= stayLast ? std::max(stayLast, b.last) : b.last;
+  BlockOutcome first = tuneSplit(world, anim, a, loops, rng, options, b.first, stay, depth + 1);
+  int attempts = out.attempts + first.attempts;
+  if (first.ok) {
+    // What of the second half still collides after the first's ramp.
+    CollisionBlock rest = b;
+    rest.first = rest.last = -1;
+    for (int k = b.first; k <= b.last; ++k) {
+      world.placeFrame(anim, k);
+      if (!world.bodiesCollide(block.character, world.chainBodies(block.character, Chain::Adaptability),
+                               world.chainBodies(block.character, Chain::Grasp)))
+        continue;
+      if (rest.first < 0) rest.first = k;
+      rest.last = k;
+    }
+    BlockOutcome second;
+    second.ok = true;
+    if (rest.first >= 0) second = tuneSplit(world, anim, rest, loops, rng, options, stayFirst, stayLast, depth + 1);
+    attempts += second.attempts;
+    if (second.ok) {
+      first.attempts = attempts;
+      if (rest.first >= 0) {
+        first.firstChanged = std::min(first.firstChanged, second.firstChanged);
+        first.lastChanged = std::max(first.lastChanged, second.lastChanged);
+      }
+      return first;
+    }
+  }
+  anim = untouched;
+  out.attempts = attempts;
+  return out;
+}
+
+}  // namespace
+
+BlockOutcome tuneAdaptabilityBlock(BodyWorld& world, Animation& anim, const CollisionBlock& block,
+                                   const GraspLoops& loops, Rng& rng, const TuningOptions& options) {
+  return tuneSplit(world, anim, block, loops, rng, options, 1, 0, 0);
 }
 
 }  // namespace porter::animation::tuning

@@ -18,6 +18,9 @@ namespace magic {
 /// Collision-free candidates compared per block before the closest one is kept (the paper keeps the first;
 /// a few more give a visibly smaller deviation for little time).
 constexpr int kAdaptabilityCandidates = 4;
+/// Blocks of at least this many frames that no single posture clears are split in two halves, one posture each.
+constexpr int kSplitBelow = 4;
+constexpr int kSplitDepth = 3;  ///< at most 2^3 postures per block
 }  // namespace magic
 
 /// Tunes one adaptability block of `anim` in place. The candidates: up to options.attemptsPerBlock random chain

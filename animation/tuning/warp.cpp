@@ -85,7 +85,7 @@ WarpResult solveWarp(const WarpProblem& p) {
     for (int k = 0; k < n; ++k) {
       const double a = r.alpha[k];
       if (a <= 0 || a == checked[k] || r.unsolved[k]) continue;
-      if (p.feasible(k, a)) {
+      if (p.feasible(k, a) || (p.mayStayColliding && (k < p.first || k > p.last) && p.mayStayColliding(k))) {
         checked[k] = a;
         continue;
       }

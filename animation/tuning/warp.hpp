@@ -32,6 +32,9 @@ struct WarpProblem {
   /// acceptable on every frame it must clear. Cheap (one check a frame); off where a candidate too far to close
   /// its loops at alpha = 1 may still clear the block part-way (the spine, the arms re-closed above it).
   bool requireFullBlend = true;
+  /// Frames outside the block that may stay colliding under the spread profile (the other half of a block split
+  /// in two, tuned next); empty: none.
+  std::function<bool(int k)> mayStayColliding;
 };
 
 struct WarpResult {
