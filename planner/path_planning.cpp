@@ -21,7 +21,8 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 PlannerOptions PathPlanningOptions::defaultPlannerOptions() {
   PlannerOptions o;
-  o.maxNodes = 400;
+  // A compact roadmap: the guide seeds the narrow passages, and a query learns on while it isn't connected.
+  o.maxNodes = 50;
   o.maxConnectDistance = 4.0;  // metres of the reduced metric: a few body lengths
   return o;
 }
@@ -68,7 +69,9 @@ bool PathPlanning::computePath(const StopFn& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const VecX start = toReducedVector(scene_, scene_.start);
   const VecX goal = toReducedVector(scene_, scene_.goal);
-  const QueryResult r = planner_->query(start, goal, stop);
+  QueryResult r = planner_->query(start, goal, stop);
+  if (!r.success && reguidedFor_ < avoided_.size() && !(stop && stop()) && reguide())
+    r = planner_->query(start, goal, stop);
   if (!r.success) {
     reason_ = r.reason;
     if (!space_->isValid(start)) reason_ += ": " + space_->whyInvalid(start);
@@ -102,6 +105,32 @@ int PathPlanning::rawSegmentAt(const VecX& q) const {
     }
   }
   return best;
+}
+
+void PathPlanning::avoid(const VecX& q) {
+  const Vec3 p = q.head<3>();
+  const VecX start = toReducedVector(scene_, scene_.start), goal = toReducedVector(scene_, scene_.goal);
+  if ((p - start.head<3>()).norm() < magic::kAvoidKeepClear || (p - goal.head<3>()).norm() < magic::kAvoidKeepClear)
+    return;
+  avoided_.push_back(p);
+}
+
+bool PathPlanning::reguide() {
+  reguidedFor_ = avoided_.size();
+  const ConfigurationFilter base = options_.configurationFilter;
+  const std::vector<Vec3> places = avoided_;
+  space_->setFilter([base, places](const VecX& q) {
+    for (const Vec3& p : places)
+      if ((q.head<3>() - p).norm() < magic::kAvoidRadius) return false;
+    return !base || base(q);
+  });
+  GuidePath g = findGuidePath(*space_);
+  space_->setFilter(base);
+  if (!g.found) return false;
+  guide_ = std::move(g);
+  space_->setGuide(guide_.configurations);
+  planner_->seed(guide_.configurations);
+  return true;
 }
 
 bool PathPlanning::removeEdgeOfSegment(int segment) {

@@ -38,10 +38,11 @@ void planSeeds(const std::string& name, int seeds, int mustSucceed, const std::s
 
 }  // namespace
 
-TEST(StagePlan, Office) { planSeeds("office", 5, 5); }
-TEST(StagePlan, Workout) { planSeeds("workout", 5, 5); }
-TEST(StagePlan, Columns) { planSeeds("columns", 5, 5); }
-TEST(StagePlan, LivingRoom) { planSeeds("living_room", 5, 5); }
+// The criterion: at least 19 of 20 seeds (fewer seeds, all of them, where a run costs more).
+TEST(StagePlan, Office) { planSeeds("office", 10, 10); }
+TEST(StagePlan, Workout) { planSeeds("workout", 20, 19); }
+TEST(StagePlan, Columns) { planSeeds("columns", 20, 19); }
+TEST(StagePlan, LivingRoom) { planSeeds("living_room", 20, 19); }
 // A walker and a robot at the two ends of a slab, who can't turn as one rigid body (§6.2). Fewer seeds than the
 // others for the test's time; 20 seeds were measured by hand (see the planner's report).
 TEST(StagePlan, Factory) { planSeeds("factory", 3, 3); }
