@@ -24,7 +24,7 @@ namespace og = ompl::geometric;
 namespace magic {
 /// A query gives up after this many collision checks per allowed query iteration (PlannerOptions::
 /// maxQueryIterations): OMPL's planners have no iteration count of their own, and checks are what costs.
-constexpr std::uint64_t kChecksPerQueryIteration = 200;
+constexpr std::uint64_t kChecksPerQueryIteration = 50;
 /// A goal is reached within this distance of the Space's metric (OMPL's goal threshold).
 constexpr double kGoalThreshold = 1e-9;
 }  // namespace magic
