@@ -124,7 +124,7 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
         if (shrug.joint >= 0) q[shrug.index] = shrug.rest + shrug.range;
         check->shrugged.push_back(check->human->shoulderFrame(ch.model, q, Pose::Identity()));
       }
-    } else {
+    } else if (options.checkRobots) {
       try {
         check->robot = std::make_unique<RobotArmIK>(ch.model, *arm);
       } catch (const Error&) {

@@ -32,6 +32,10 @@ struct GraspFeasibilityOptions {
   double limitMargin = magic::kGraspLimitMargin;   ///< rad
   int phases = magic::kGraspPhases;
   double postureTolerance = magic::kGraspPostureTolerance;  ///< m
+  /// Also ask the robots' 6R IK. Off by default: in the factory the robot must turn against the slab where its
+  /// arm runs out of limits, and refusing those configurations leaves stage I no path at all (GENERATEANIMATION
+  /// then reports those frames as IK failures instead).
+  bool checkRobots = false;
 };
 
 class GraspFeasibility {
@@ -47,7 +51,7 @@ public:
   bool operator()(const VecX& reduced) const;
   /// Number of (grasp, posture) pairs that fail; 0 exactly when operator() is true.
   int failures(const VecX& reduced) const;
-  /// Postures kept for grasp g (1 for robots; 0 for a robot arm the analytic IK doesn't fit, left unchecked).
+  /// Postures kept for grasp g (robots: 1 when checked; 0 when not, or when the analytic IK doesn't fit the arm).
   int postures(int grasp) const;
 
 private:

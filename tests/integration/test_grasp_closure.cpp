@@ -25,11 +25,13 @@ const std::vector<Clip>& library() {
   return lib;
 }
 
-void closesEveryFrame(const std::string& name, std::uint64_t seed) {
+void closesEveryFrame(const std::string& name, std::uint64_t seed, bool checkRobots = false) {
   const Scene s = scene(name);
   PathPlanningOptions o;
   o.seed = seed;
-  o.configurationFilter = makeGraspFeasibilityFilter(s, library());
+  GraspFeasibilityOptions fo;
+  fo.checkRobots = checkRobots;
+  o.configurationFilter = makeGraspFeasibilityFilter(s, library(), fo);
   PathPlanning plan(s, o);
   plan.learn();
   ASSERT_TRUE(plan.computePath()) << name << ": " << plan.reason();
@@ -52,6 +54,7 @@ TEST(GraspClosure, Office) { closesEveryFrame("office", 1); }
 TEST(GraspClosure, Workout) { closesEveryFrame("workout", 2); }
 TEST(GraspClosure, Columns) { closesEveryFrame("columns", 1); }
 TEST(GraspClosure, LivingRoom) { closesEveryFrame("living_room", 1); }
+TEST(GraspClosure, WorkoutCheckingTheRobotToo) { closesEveryFrame("workout", 3, true); }
 
 TEST(GraspFeasibility, StartAndGoalOfEveryScenePass) {
   // Planning starts from the user's configurations: the test must accept them, margin included.
