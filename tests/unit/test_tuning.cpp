@@ -260,3 +260,31 @@ TEST(Tuning, BlockAtTheStartOrEndOfTheAnimation) {
               TuningOptions{}.maxJointSpeed + 1e-9);
   }
 }
+
+TEST(Tuning, ArmsHangingAtTheSidesAreNotResidualCollisions) {
+  // Every joint at zero: the arms hang straight, the upper arms' capsules inside the flank's. A modelling
+  // artefact, like the pairs touching at rest: neither chain reports it (no swivel within the limits clears it).
+  const Scene s = carryScene({});
+  const Model& m = s.characters[0].character->model;
+  BodyWorld world(s);
+  VecX q = m.neutral();
+  q.segment<3>(0) = Vec3(0, 0, s.characters[0].character->rootHeight());
+  world.placeCharacter(0, q);
+  world.placeObject(makePose(Vec3(3, 3, 3)));
+  // (The forearms and hands then touch the hips and thighs: those pairs stay checked, so only the upper arms.)
+  const std::vector<int> upper = {m.bodyIndex("l_upperarm"), m.bodyIndex("r_upperarm")};
+  const std::vector<int>& legs = world.chainBodies(0, Chain::Locomotion);
+  EXPECT_FALSE(world.bodiesCollide(0, upper, legs));
+  // The same arms pushed into the torso's middle still count: the filter is for that pose's pairs, not the arms.
+  const int shoulder = m.jointIndex("r_shoulder");
+  ASSERT_GE(shoulder, 0);
+  bool found = false;
+  for (double a : {-1.2, -0.9, 0.9, 1.2})
+    for (int axis = 0; axis < 3 && !found; ++axis) {
+      VecX p = q;
+      p[m.joint(shoulder).idxQ + axis] = a;
+      world.placeCharacter(0, p);
+      found = world.bodiesCollide(0, upper, legs);
+    }
+  EXPECT_TRUE(found);
+}
