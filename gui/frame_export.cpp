@@ -8,6 +8,7 @@
 #include <QProcess>
 #include <QStandardPaths>
 
+#include <osg/GLObjects>
 #include <osg/Group>
 #include <osg/LightModel>
 #include <osg/Material>
@@ -25,6 +26,7 @@ struct OffscreenRenderer::Impl {
   std::unique_ptr<QOpenGLFramebufferObject> fbo;
   osg::ref_ptr<osgViewer::Viewer> viewer;
   osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window;
+  osg::ref_ptr<osg::Group> root;
   QSize size;
 };
 
@@ -58,6 +60,7 @@ OffscreenRenderer::OffscreenRenderer(osg::Node* scene, QSize size) : impl_(std::
   lightModel->setAmbientIntensity(osg::Vec4(0.35f, 0.35f, 0.38f, 1.f));
   ss->setAttributeAndModes(lightModel.get());
   root->addChild(scene);
+  m.root = root;
 
   m.window = new osgViewer::GraphicsWindowEmbedded(0, 0, size.width(), size.height());
   m.viewer = new osgViewer::Viewer;
@@ -80,6 +83,12 @@ OffscreenRenderer::OffscreenRenderer(osg::Node* scene, QSize size) : impl_(std::
 OffscreenRenderer::~OffscreenRenderer() {
   // GL objects go while their context is current.
   impl_->context.makeCurrent(&impl_->surface);
+  // The scene's buffers for this context die with it; the next renderer may get the same context id and
+  // must not take the old buffer names for live ones.
+  if (osg::State* state = impl_->window->getState()) {
+    impl_->root->releaseGLObjects(state);
+    osg::flushAllDeletedGLObjects(state->getContextID());
+  }
   impl_->viewer = nullptr;
   impl_->fbo.reset();
   impl_->context.doneCurrent();

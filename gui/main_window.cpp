@@ -34,6 +34,7 @@
 #include "gui/scene_drawing.hpp"
 #include "gui/scene_tree.hpp"
 #include "gui/scene_view.hpp"
+#include "gui/inspector.hpp"
 
 namespace porter::gui {
 
@@ -86,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   column->addWidget(view_, 1);
   setCentralWidget(centre);
   createDocks();
+  inspector_ = std::make_unique<Inspector>(this, view_, log_);
   createMenus();
   statusBar()->showMessage(tr("Ready"));
   resize(1200, 760);
@@ -155,6 +157,7 @@ void MainWindow::createMenus() {
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
   rebuildRecentMenu();  // so the menu is enabled or not from the start
   file->addSeparator();
+  file->addMenu(inspector_->exportMenu());
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -303,6 +306,7 @@ bool MainWindow::newScene() {
   Autosave::discard();
   currentFile_.clear();
   view_->setSceneRoot(nullptr);
+  inspector_->setScene(nullptr, nullptr);
   properties_->setDocument(nullptr, {}, {});
   if (doc_) undoGroup_->removeStack(doc_->undoStack());
   drawing_.reset();
@@ -373,6 +377,7 @@ void MainWindow::rebuildScene() {
   shellsGroup_ = new osg::Group;
   root_->addChild(shellsGroup_);
   view_->setSceneRoot(root_);
+  inspector_->setScene(&doc_->scene(), drawing_->node());
   tree_->showScene(doc_->scene());
   onCurrentChanged();
 }

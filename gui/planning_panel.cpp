@@ -127,6 +127,9 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   auto* show = new QGroupBox(tr("Show"));
   auto* showLayout = new QVBoxLayout(show);
   for (QCheckBox* c : {showRoadmap_, showPaths_, showModel_, showUntuned_}) showLayout->addWidget(c);
+  closeUp_ = makeButton(tr("Close-up on the group"), "closeUp");
+  closeUp_->setToolTip(tr("Camera on the carried object at the current frame, keeping the viewing direction"));
+  showLayout->addWidget(closeUp_);
 
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(params);

@@ -30,6 +30,7 @@ public:
 
   QPushButton* button(Stage s) const;
   QPushButton* cancelButton() const { return cancel_; }
+  QPushButton* closeUpButton() const { return closeUp_; }
   QProgressBar* progressBar() const { return progress_; }
   QLabel* countersLabel() const { return counters_; }
   QLabel* timeLabel(Stage s) const;
@@ -54,7 +55,7 @@ private:
   QComboBox* planner_;
   QSpinBox *seed_, *maxFailures_, *maxNodes_, *shortcuts_;
   QDoubleSpinBox* connectDistance_;
-  QPushButton *learn_, *plan_, *animate_, *tune_, *cancel_;
+  QPushButton *learn_, *plan_, *animate_, *tune_, *cancel_, *closeUp_;
   QProgressBar* progress_;
   QLabel* counters_;
   QLabel *learnTime_, *planTime_, *animateTime_, *tuneTime_;

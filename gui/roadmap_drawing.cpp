@@ -84,7 +84,7 @@ RoadmapDrawing::RoadmapDrawing(const pl::ReducedSystem& sys)
   roadmap_->setName("roadmap");
   paths_->setName("paths");
   model_->setName("reduced model");
-  nodePoints_ = makeLines(GL_POINTS, 5.f);
+  nodePoints_ = makeLines(GL_POINTS, 4.f);
   edgeLines_ = makeLines(GL_LINES, 1.f);
   rawLines_ = makeLines(GL_LINES, 2.f);
   smoothLines_ = makeLines(GL_LINES, 3.5f);

@@ -182,6 +182,10 @@ void SceneView::setStandardView(StandardView view) {
   placeCamera(standardViewPose(view, sceneBound(), kFovyDeg, aspect));
 }
 
+void SceneView::lookAt(const osg::Vec3d& eye, const osg::Vec3d& centre) {
+  placeCamera(CameraPose{eye, centre, osg::Vec3d(0, 0, 1)});
+}
+
 osg::Matrixd SceneView::viewMatrix() const { return manipulator_->getInverseMatrix(); }
 
 QImage SceneView::grabImage() { return grabFramebuffer().convertToFormat(QImage::Format_RGB32); }

@@ -39,6 +39,8 @@ public:
   /// Looks at the whole scene from a standard direction; also makes that the home position.
   void setStandardView(porter::gui::StandardView view);
 
+  /// Puts the camera at `eye` looking at `centre` (Z up); also makes that the home position.
+  void lookAt(const osg::Vec3d& eye, const osg::Vec3d& centre);
   /// World-to-eye matrix the next frame is drawn with (OSG convention).
   osg::Matrixd viewMatrix() const;
   /// Renders a frame now and returns it, in device pixels of the widget (RGB, no alpha).

@@ -15,6 +15,7 @@ std::unique_ptr<QObject> makeMainWindowTests();
 std::unique_ptr<QObject> makeCommandLineTests();
 std::unique_ptr<QObject> makeSceneDrawingTests();
 std::unique_ptr<QObject> makeStandardViewTests();
+std::unique_ptr<QObject> makeInspectorTests();
 std::unique_ptr<QObject> makeAuthoringTests();
 
 /// A scene file's text: a wall, a crate and one mannequin, the smallest scene that exercises every part of

@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
       {"OsgConvert", makeOsgConvertTests},   {"CharacterNode", makeCharacterNodeTests},
       {"SceneView", makeSceneViewTests},     {"MainWindow", makeMainWindowTests},
       {"CommandLine", makeCommandLineTests}, {"SceneDrawing", makeSceneDrawingTests},
-      {"StandardView", makeStandardViewTests}, {"Authoring", makeAuthoringTests}};
+      {"StandardView", makeStandardViewTests}, {"Inspector", makeInspectorTests},
+      {"Authoring", makeAuthoringTests}};
   QStringList args = QApplication::arguments();
   std::string only;
   if (args.size() > 1 && !args[1].startsWith('-')) {

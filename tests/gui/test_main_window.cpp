@@ -49,7 +49,7 @@ private slots:
     QStringList docks;
     for (const QDockWidget* d : window_->findChildren<QDockWidget*>()) docks << d->windowTitle();
     docks.sort();
-    QCOMPARE(docks, (QStringList{"Log", "Properties", "Scene"}));
+    QCOMPARE(docks, (QStringList{"Log", "Planning", "Properties", "Scene", "Timeline", "Velocity space"}));
     QCOMPARE(window_->sceneTree()->topLevelItemCount(), 5);
     QCOMPARE(window_->sceneTree()->topLevelItem(0)->text(0), QString("Environment"));
     QVERIFY(window_->findChild<QMenu*>("menuFile"));

@@ -1,0 +1,535 @@
+#include "gui/inspector.hpp"
+
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QCheckBox>
+#include <QTemporaryDir>
+#include <QThread>
+#include <QTimer>
+
+#include <chrono>
+
+#include "animation/export/bvh_export.hpp"
+#include "animation/export/gltf_export.hpp"
+#include "animation/locomotion/locomotion_controller.hpp"
+#include "animation/pipeline.hpp"
+#include "core/scene.hpp"
+#include "gui/animation_drawing.hpp"
+#include "gui/command_line.hpp"
+#include "gui/frame_export.hpp"
+#include "gui/log_panel.hpp"
+#include "gui/roadmap_drawing.hpp"
+#include "gui/scene_view.hpp"
+#include "gui/stage_worker.hpp"
+#include "gui/timeline.hpp"
+#include "gui/velocity_space_view.hpp"
+
+namespace porter::gui {
+
+namespace an = porter::animation;
+namespace pl = porter::planner;
+
+namespace {
+
+const QColor kTraceColours[] = {QColor(200, 30, 30), QColor(20, 140, 60), QColor(150, 60, 200), QColor(230, 130, 0)};
+
+int stageIndex(an::PipelineStage s) {
+  switch (s) {
+    case an::PipelineStage::None: return -1;
+    case an::PipelineStage::Learned: return static_cast<int>(Stage::Learn);
+    case an::PipelineStage::Planned: return static_cast<int>(Stage::Plan);
+    case an::PipelineStage::Animated: return static_cast<int>(Stage::Animate);
+    case an::PipelineStage::Tuned: return static_cast<int>(Stage::Tune);
+  }
+  return -1;
+}
+
+std::vector<bool> collidingFrames(const an::ResidualReport& r, int frames) {
+  std::vector<bool> marks(frames, false);
+  for (const an::ChainCollision& c : r.collisions)
+    if (c.frame >= 0 && c.frame < frames) marks[c.frame] = true;
+  return marks;
+}
+
+}  // namespace
+
+Inspector::Inspector(QMainWindow* window, SceneView* view, LogPanel* log)
+    : window_(window), view_(view), log_(log), overlay_(new osg::Group), worker_(std::make_unique<StageWorker>()) {
+  overlay_->setName("inspection overlay");
+  panel_ = new PlanningPanel;
+  timeline_ = new Timeline;
+  velocity_ = new VelocitySpaceView;
+  auto dock = [window](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, window);
+    d->setObjectName(name);
+    d->setWidget(w);
+    window->addDockWidget(area, d);
+    return d;
+  };
+  dock(tr("Planning"), "planningDock", panel_, Qt::RightDockWidgetArea);
+  connect(panel_->closeUpButton(), &QPushButton::clicked, this, [this] { closeUp(); });
+  dock(tr("Velocity space"), "velocityDock", velocity_, Qt::RightDockWidgetArea);
+  dock(tr("Timeline"), "timelineDock", timeline_, Qt::BottomDockWidgetArea);
+  poll_ = new QTimer(this);
+  poll_->setInterval(magic::kSnapshotMs);
+
+  connect(panel_, &PlanningPanel::runRequested, this, [this](Stage s) { run(s); });
+  connect(panel_, &PlanningPanel::cancelRequested, this, [this] {
+    worker_->cancel();
+    log_->info(tr("Cancelling %1…").arg(QString::fromLatin1(stageName(running_))));
+  });
+  connect(worker_.get(), &StageWorker::progress, this,
+          [this](double f) { panel_->progressBar()->setValue(static_cast<int>(f * 1000)); });
+  connect(worker_.get(), &StageWorker::finished, this, &Inspector::finished);
+  connect(poll_, &QTimer::timeout, this, &Inspector::poll);
+  connect(timeline_, &Timeline::frameChanged, this, &Inspector::showFrame);
+  for (QCheckBox* c : {panel_->showRoadmap(), panel_->showPaths(), panel_->showReducedModel()})
+    connect(c, &QCheckBox::toggled, this, &Inspector::updateDrawings);
+  connect(panel_->showUntuned(), &QCheckBox::toggled, this, [this] {
+    updateTimeline();
+    showFrame(timeline_->frame());
+  });
+  createMenu();
+}
+
+Inspector::~Inspector() {
+  worker_->cancel();
+  worker_.reset();  // joins the job before the pipeline it uses goes
+  if (sceneRoot_) sceneRoot_->removeChild(overlay_);
+}
+
+void Inspector::createMenu() {
+  exportMenu_ = new QMenu(tr("&Export"), window_);
+  exportMenu_->setObjectName("menuExport");
+  exportMenu_->addAction(tr("Animation as &glTF…"), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(window_, tr("Export glTF"), QString(), tr("glTF binary (*.glb)"));
+    if (!p.isEmpty()) exportGltf(p);
+  })->setObjectName("actionExportGltf");
+  exportMenu_->addAction(tr("Mannequins as &BVH…"), this, [this] {
+    const QString d = QFileDialog::getExistingDirectory(window_, tr("Export BVH into"));
+    if (!d.isEmpty()) exportBvh(d);
+  })->setObjectName("actionExportBvh");
+  exportMenu_->addSeparator();
+  exportMenu_->addAction(tr("&Screenshot…"), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(window_, tr("Screenshot"), QString(), tr("PNG images (*.png)"));
+    if (p.isEmpty()) return;
+    const QSize s = askSize();
+    if (s.isValid()) saveScreenshot(p, s);
+  })->setObjectName("actionScreenshot");
+  exportMenu_->addAction(tr("Animation as PNG &frames…"), this, [this] {
+    const QString d = QFileDialog::getExistingDirectory(window_, tr("Write frames into"));
+    if (d.isEmpty()) return;
+    const QSize s = askSize();
+    if (s.isValid()) exportFrames(d, s);
+  })->setObjectName("actionExportFrames");
+  QAction* video = exportMenu_->addAction(tr("Animation as &video…"), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(window_, tr("Export video"), QString(), tr("MP4 video (*.mp4)"));
+    if (p.isEmpty()) return;
+    const QSize s = askSize();
+    if (s.isValid()) exportVideo(p, s);
+  });
+  video->setObjectName("actionExportVideo");
+  // Checked when the menu opens: ffmpeg may be installed while the studio runs.
+  connect(exportMenu_, &QMenu::aboutToShow, this, [video] {
+    const bool ok = !ffmpegPath().isEmpty();
+    video->setEnabled(ok);
+    video->setToolTip(ok ? QString() : tr("needs ffmpeg on the PATH"));
+  });
+}
+
+QSize Inspector::askSize() {
+  bool ok = false;
+  const QString text =
+      QInputDialog::getText(window_, tr("Image size"), tr("Width x height, pixels:"), QLineEdit::Normal, "1280x720", &ok);
+  if (!ok) return {};
+  const QSize s = parseSize(text);
+  if (!s.isValid()) log_->error(tr("'%1' is not a size: expected WxH, e.g. 1280x720").arg(text));
+  return s;
+}
+
+void Inspector::resetResults() {
+  timeline_->setFrames(0, 25);
+  velocity_->setTraces({});
+  if (animation_) animation_->hide();
+  done_ = -1;
+  tuneRan_ = false;
+  panel_->clearTimes();
+  panel_->progressBar()->setValue(0);
+  panel_->countersLabel()->setText(tr("no roadmap"));
+}
+
+void Inspector::setScene(const porter::Scene* scene, osg::Group* sceneRoot) {
+  worker_->cancel();
+  worker_->wait();
+  if (sceneRoot_) sceneRoot_->removeChild(overlay_);
+  overlay_->removeChildren(0, overlay_->getNumChildren());
+  animation_.reset();
+  roadmap_.reset();
+  pipeline_.reset();
+  scene_.reset();
+  resetResults();
+  sceneRoot_ = sceneRoot;
+  if (scene) {
+    scene_ = std::make_unique<porter::Scene>(*scene);
+    if (sceneRoot_) {
+      animation_ = std::make_unique<AnimationDrawing>(*scene_, sceneRoot_.get());
+      overlay_->addChild(animation_->node());
+      sceneRoot_->addChild(overlay_);
+    }
+  }
+  panel_->refreshPlanners();
+  updateState();
+}
+
+void Inspector::updateState() { panel_->setState(done_, worker_->running(), scene_ != nullptr); }
+
+bool Inspector::run(Stage stage) {
+  if (!scene_ || worker_->running()) return false;
+  if (stage != Stage::Learn && (!pipeline_ || done_ < static_cast<int>(stage) - 1)) return false;
+  running_ = stage;
+  StageWorker::Job job;
+  if (stage == Stage::Learn) {
+    // A fresh pipeline with the panel's options; the old results go.
+    if (roadmap_) overlay_->removeChild(roadmap_->node());
+    roadmap_.reset();
+    pipeline_.reset();
+    resetResults();
+    an::PipelineOptions options;
+    options.planning = panel_->options();
+    try {
+      pipeline_ = std::make_unique<an::Pipeline>(*scene_, options);
+    } catch (const std::exception& e) {
+      log_->error(tr("Cannot plan: %1").arg(QString::fromStdString(e.what())));
+      return false;
+    }
+    roadmap_ = std::make_unique<RoadmapDrawing>(pipeline_->planning().space().system());
+    overlay_->addChild(roadmap_->node());
+    updateDrawings();
+    snapshotVersion_ = drawnVersion_ = 0;
+    nodes_ = 0;
+    checks_ = 0;
+    an::Pipeline* p = pipeline_.get();
+    job = [this, p](const pl::StopFn& stop, const std::function<void(double)>& report, QString& message) {
+      auto last = std::chrono::steady_clock::now();
+      p->learn(stop, [&](double f) {
+        report(f);
+        const pl::Roadmap& r = p->planning().roadmap();
+        nodes_ = r.numNodes();
+        checks_ = p->planning().collisionChecks();
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::milliseconds(magic::kSnapshotMs)) return;
+        last = now;
+        std::lock_guard<std::mutex> lock(snapshotMutex_);
+        snapshot_ = std::make_unique<pl::Roadmap>(r);
+        ++snapshotVersion_;
+      });
+      if (stop()) message = tr("cancelled with %1 nodes").arg(p->planning().roadmap().numNodes());
+      return !stop();
+    };
+  } else {
+    an::Pipeline* p = pipeline_.get();
+    const bool needLibrary = stage == Stage::Animate && !library_;
+    job = [this, p, stage, needLibrary](const pl::StopFn& stop, const std::function<void(double)>&, QString& message) {
+      bool ok = false;
+      if (stage == Stage::Plan) ok = p->plan(stop);
+      else if (stage == Stage::Animate) {
+        ok = p->animate();
+        if (needLibrary) {
+          // The velocity space as the controller builds it from the built-in library (§3.2.2).
+          const porter::Scene& s = p->scene();
+          for (const porter::CharacterInstance& ci : s.characters) {
+            if (ci.character->kind != porter::CharacterKind::Mannequin) continue;
+            const an::LocomotionController controller(*ci.character, an::loadLibrary(p->options().motions));
+            library_ = std::make_unique<an::VelocitySpace>(controller.space());
+            for (const an::LocomotionClip& c : controller.clips()) clipNames_.push_back(QString::fromStdString(c.name));
+            break;
+          }
+        }
+      } else ok = p->tune();
+      if (!ok) message = QString::fromStdString(p->reason());
+      return ok;
+    };
+  }
+  panel_->progressBar()->setRange(0, stage == Stage::Learn ? 1000 : 0);  // busy indicator for the others
+  worker_->start(QString::fromLatin1(stageName(stage)), std::move(job));
+  poll_->start();
+  updateState();
+  log_->info(tr("%1…").arg(QString::fromLatin1(stageName(stage))));
+  return true;
+}
+
+void Inspector::waitIdle() { worker_->wait(); }
+
+void Inspector::poll() {
+  if (running_ != Stage::Learn || !roadmap_) return;
+  std::unique_ptr<pl::Roadmap> copy;
+  {
+    std::lock_guard<std::mutex> lock(snapshotMutex_);
+    if (snapshotVersion_ != drawnVersion_ && snapshot_) {
+      copy = std::move(snapshot_);
+      drawnVersion_ = snapshotVersion_;
+    }
+  }
+  if (copy) {
+    roadmap_->update(*copy);
+    panel_->setCounters(copy->numNodes(), copy->count(pl::NodeKind::Guard), copy->count(pl::NodeKind::Connector),
+                        copy->numEdges(), checks_.load());
+    view_->update();
+  } else {
+    panel_->countersLabel()->setText(tr("%1 nodes, %2 collision checks").arg(nodes_.load()).arg(checks_.load()));
+  }
+}
+
+void Inspector::finished(const QString& name, bool ok, bool cancelled, const QString& message, double seconds) {
+  poll_->stop();
+  panel_->progressBar()->setRange(0, 1000);
+  panel_->progressBar()->setValue(ok ? 1000 : 0);
+  const Stage stage = running_;
+  if (pipeline_) {
+    done_ = stageIndex(pipeline_->stage());
+    if (stage == Stage::Tune) {
+      tuneRan_ = true;  // residual reports exist even when a block stayed
+      done_ = std::max(done_, static_cast<int>(Stage::Animate));
+    }
+    if (cancelled && stage == Stage::Learn) done_ = -1;  // a cancelled roadmap is not learned
+    const an::PipelineTimes& t = pipeline_->times();
+    const double time = stage == Stage::Learn ? t.learn
+                        : stage == Stage::Plan ? t.path + t.trajectory
+                        : stage == Stage::Animate ? t.locomotion + t.manipulation
+                                                   : t.residual;
+    panel_->setStageTime(stage, ok ? (time > 0 ? time : seconds) : seconds, ok);
+    const pl::Roadmap& r = pipeline_->planning().roadmap();
+    panel_->setCounters(r.numNodes(), r.count(pl::NodeKind::Guard), r.count(pl::NodeKind::Connector), r.numEdges(),
+                        pipeline_->planning().collisionChecks());
+  }
+  if (ok) log_->info(tr("%1 done in %2 s").arg(name).arg(seconds, 0, 'f', 2));
+  else if (cancelled) log_->warning(tr("%1 cancelled%2").arg(name, message.isEmpty() ? QString() : ": " + message));
+  else log_->error(tr("%1 failed: %2").arg(name, message));
+  if (pipeline_ && stage == Stage::Tune) {
+    const an::ResidualReport& b = pipeline_->residualBefore();
+    const an::ResidualReport& a = pipeline_->residualAfter();
+    log_->info(tr("Residual collisions: %1 frames before tuning, %2 after (%3 blocks tuned, %4 failed)")
+                   .arg(b.collidingFrames)
+                   .arg(a.collidingFrames)
+                   .arg(pipeline_->tuningReport().blocksTuned)
+                   .arg(pipeline_->tuningReport().blocksFailed));
+  }
+  if (library_ && clipNames_.size() == static_cast<std::size_t>(library_->size()) && velocity_->numPoints() == 0)
+    velocity_->setLibrary(*library_, clipNames_);
+  updateDrawings();
+  updateTimeline();
+  updateVelocityTraces();
+  showFrame(timeline_->frame());
+  updateState();
+  emit stageFinished(stage, ok);
+}
+
+void Inspector::updateDrawings() {
+  if (!roadmap_ || !pipeline_) return;
+  if (!worker_->running()) {
+    roadmap_->update(pipeline_->planning().roadmap());
+    if (done_ >= static_cast<int>(Stage::Plan))
+      roadmap_->setPaths(pipeline_->planning().rawPath(), pipeline_->planning().path());
+    else
+      roadmap_->setPaths({}, {});
+  }
+  roadmap_->setRoadmapVisible(panel_->showRoadmap()->isChecked());
+  roadmap_->setPathsVisible(panel_->showPaths()->isChecked());
+  roadmap_->setReducedModelVisible(panel_->showReducedModel()->isChecked());
+  view_->update();
+}
+
+const an::Animation* Inspector::currentAnimation() const {
+  if (!pipeline_ || done_ < static_cast<int>(Stage::Animate)) return nullptr;
+  if (tuneRan_ && !panel_->showUntuned()->isChecked()) return &pipeline_->animation();
+  return &pipeline_->untunedAnimation();
+}
+
+const an::ResidualReport* Inspector::currentCollisions() const {
+  if (!pipeline_ || !tuneRan_ || done_ < static_cast<int>(Stage::Animate)) return nullptr;
+  return panel_->showUntuned()->isChecked() ? &pipeline_->residualBefore() : &pipeline_->residualAfter();
+}
+
+void Inspector::updateTimeline() {
+  if (!pipeline_ || done_ < static_cast<int>(Stage::Plan)) {
+    timeline_->setFrames(0, 25);
+    return;
+  }
+  if (const an::Animation* a = currentAnimation()) {
+    timeline_->setFrames(a->numFrames(), a->fps);
+    if (tuneRan_)
+      timeline_->strip()->setMarks(collidingFrames(pipeline_->residualBefore(), a->numFrames()),
+                                   collidingFrames(pipeline_->residualAfter(), a->numFrames()));
+    else
+      timeline_->strip()->setMarks({}, {});
+    return;
+  }
+  const pl::Trajectory& t = pipeline_->planning().trajectory();
+  timeline_->setFrames(static_cast<int>(t.frames.size()), t.fps);
+}
+
+void Inspector::updateVelocityTraces() {
+  if (!pipeline_ || done_ < static_cast<int>(Stage::Plan)) {
+    velocity_->setTraces({});
+    return;
+  }
+  const pl::ReducedSystem& sys = pipeline_->planning().space().system();
+  std::vector<VelocitySpaceView::Trace> traces;
+  for (int c = 0; c < sys.numCharacters(); ++c) {
+    if (!sys.isMannequin(c)) continue;
+    traces.push_back({QString::fromStdString(scene_->characters[c].name),
+                      kTraceColours[traces.size() % std::size(kTraceColours)],
+                      planarVelocities(sys, pipeline_->planning().trajectory(), c)});
+  }
+  velocity_->setTraces(std::move(traces));
+}
+
+void Inspector::showFrame(int k) {
+  velocity_->setCurrentFrame(k);
+  if (!pipeline_ || !animation_ || worker_->running()) return;
+  const pl::Trajectory& t = pipeline_->planning().trajectory();
+  const bool planned = done_ >= static_cast<int>(Stage::Plan) && !t.frames.empty();
+  const pl::ReducedSystem& sys = pipeline_->planning().space().system();
+  if (roadmap_) roadmap_->setReducedModel(planned && k >= 0 && k < int(t.frames.size()) ? t.frames[k] : porter::VecX());
+  if (const an::Animation* a = currentAnimation()) {
+    animation_->showFrame(*a, k, currentCollisions(), tuneRan_ ? &pipeline_->bodyWorld() : nullptr);
+  } else if (planned) {
+    animation_->showConfiguration(sys, t.frames[std::clamp<std::size_t>(k, 0, t.frames.size() - 1)]);
+  } else {
+    animation_->hide();
+  }
+  view_->update();
+}
+
+bool Inspector::exportGltf(const QString& path) {
+  const an::Animation* a = currentAnimation();
+  if (!a) {
+    log_->error(tr("Export glTF: no animation yet (run Animate)"));
+    return false;
+  }
+  try {
+    an::exportGltf(*scene_, *a, path.toStdString());
+  } catch (const std::exception& e) {
+    log_->error(tr("Export glTF: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  log_->info(tr("Wrote %1 (%2 frames)").arg(path).arg(a->numFrames()));
+  return true;
+}
+
+bool Inspector::exportBvh(const QString& dir) {
+  const an::Animation* a = currentAnimation();
+  if (!a) {
+    log_->error(tr("Export BVH: no animation yet (run Animate)"));
+    return false;
+  }
+  try {
+    const std::vector<std::string> files = an::exportBvh(*scene_, *a, dir.toStdString());
+    if (files.empty()) {
+      log_->warning(tr("Export BVH: the scene has no mannequin"));
+      return false;
+    }
+    for (const std::string& f : files) log_->info(tr("Wrote %1").arg(QString::fromStdString(f)));
+  } catch (const std::exception& e) {
+    log_->error(tr("Export BVH: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  return true;
+}
+
+osg::Matrixd Inspector::closeUpView(double distance) const {
+  porter::Vec3 target = porter::Vec3::Zero();
+  const int k = timeline_->frame();
+  if (const an::Animation* a = currentAnimation(); a && a->numFrames() > 0) {
+    target = a->object[std::clamp(k, 0, a->numFrames() - 1)].translation();
+  } else if (pipeline_ && done_ >= static_cast<int>(Stage::Plan) && !pipeline_->planning().trajectory().frames.empty()) {
+    const auto& frames = pipeline_->planning().trajectory().frames;
+    target = pipeline_->planning().space().system().objectPose(frames[std::clamp<std::size_t>(k, 0, frames.size() - 1)]).translation();
+  } else if (scene_) {
+    target = porter::objectPose(scene_->start.object).translation();
+  }
+  osg::Vec3d eye, centre, up;
+  view_->viewMatrix().getLookAt(eye, centre, up);
+  osg::Vec3d back = eye - centre;
+  back.normalize();
+  const osg::Vec3d t(target.x(), target.y(), target.z());
+  return osg::Matrixd::lookAt(t + back * distance, t, osg::Vec3d(0, 0, 1));
+}
+
+void Inspector::closeUp(double distance) {
+  osg::Vec3d eye, centre, up;
+  closeUpView(distance).getLookAt(eye, centre, up);
+  view_->lookAt(eye, centre);
+}
+
+bool Inspector::saveScreenshot(const QString& path, QSize size, bool closeUp, double closeUpDistance) {
+  QImage image;
+  try {
+    if (size.isValid() || closeUp) {
+      if (!size.isValid()) size = view_->size() * view_->devicePixelRatioF();
+      OffscreenRenderer renderer(view_->sceneRoot(), size);
+      image = renderer.render(closeUp ? closeUpView(closeUpDistance) : view_->viewMatrix());
+    } else {
+      image = view_->grabImage();
+    }
+  } catch (const std::exception& e) {
+    log_->error(tr("Screenshot: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  if (image.isNull() || !image.save(path, "PNG")) {
+    log_->error(tr("Screenshot: cannot write %1").arg(path));
+    return false;
+  }
+  log_->info(tr("Screenshot written to %1 (%2x%3)").arg(path).arg(image.width()).arg(image.height()));
+  return true;
+}
+
+int Inspector::exportFrames(const QString& dir, QSize size) {
+  const int count = timeline_->frameCount();
+  if (count == 0) {
+    log_->error(tr("Export frames: nothing to play yet (run Plan or Animate)"));
+    return 0;
+  }
+  if (!view_->sceneRoot()) return 0;
+  const int keep = timeline_->frame();
+  int written = 0;
+  QString error;
+  try {
+    OffscreenRenderer renderer(view_->sceneRoot(), size);
+    written = porter::gui::exportFrames(renderer, view_->viewMatrix(), 0, count - 1, [this](int k) { showFrame(k); }, dir, error);
+  } catch (const std::exception& e) {
+    error = QString::fromStdString(e.what());
+  }
+  showFrame(keep);
+  if (!error.isEmpty()) log_->error(tr("Export frames: %1").arg(error));
+  log_->info(tr("Wrote %1 frames of %2x%3 into %4").arg(written).arg(size.width()).arg(size.height()).arg(dir));
+  return written;
+}
+
+bool Inspector::exportVideo(const QString& path, QSize size) {
+  if (ffmpegPath().isEmpty()) {
+    log_->error(tr("Export video: ffmpeg is not installed (frames can still be exported as PNG)"));
+    return false;
+  }
+  QTemporaryDir tmp;
+  if (exportFrames(tmp.path(), size) != timeline_->frameCount()) return false;
+  const an::Animation* a = currentAnimation();
+  const double fps = a ? a->fps : pipeline_->planning().trajectory().fps;
+  QString error;
+  if (!encodeVideo(tmp.path(), fps, path, error)) {
+    log_->error(tr("Export video: %1").arg(error));
+    return false;
+  }
+  log_->info(tr("Wrote %1").arg(path));
+  return true;
+}
+
+}  // namespace porter::gui
