@@ -1,7 +1,7 @@
 # porter-studio: the Qt6 + OpenSceneGraph workbench. The only place in the tree that includes Qt or OSG.
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets)
 # No OSG CMake targets exist on Debian; CMake's own module gives variables (see DESIGN.md).
-find_package(OpenSceneGraph REQUIRED osgViewer osgGA osgDB osgUtil osgText)
+find_package(OpenSceneGraph REQUIRED osgViewer osgGA osgDB osgUtil osgText osgManipulator)
 find_package(OpenGL REQUIRED)
 
 set(CMAKE_AUTOMOC ON)
@@ -26,13 +26,13 @@ add_library(porter_gui STATIC
   timeline.cpp
   velocity_space_view.cpp
   frame_export.cpp
-  inspector.cpp
   autosave.cpp
   edit_commands.cpp
   edit_feedback.cpp
   edit_overlay.cpp
   property_panel.cpp
   scene_document.cpp
+  draggers.cpp
 )
 target_include_directories(porter_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(porter_gui SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})

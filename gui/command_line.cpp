@@ -28,7 +28,9 @@ StudioOptions parseStudioOptions(const QStringList& arguments) {
   const QCommandLineOption screenshot("screenshot", "Write the first frame of the 3D view to FILE.png.", "FILE.png");
   const QCommandLineOption size("size", "Size of the 3D view in pixels.", "WxH");
   const QCommandLineOption quit("quit", "Exit once loaded (and after --screenshot).");
-  parser.addOptions({screenshot, size, quit});
+  const QCommandLineOption shells("shells", "Show the arms' reachable shells.");
+  const QCommandLineOption window("window", "The screenshot shows the whole window (docks too).");
+  parser.addOptions({screenshot, size, quit, shells, window});
 
   StudioOptions o;
   if (!parser.parse(arguments)) {
@@ -48,6 +50,8 @@ StudioOptions parseStudioOptions(const QStringList& arguments) {
   if (!positional.isEmpty()) o.scene = positional.front();
   o.screenshot = parser.value(screenshot);
   o.quit = parser.isSet(quit);
+  o.shells = parser.isSet(shells);
+  o.window = parser.isSet(window);
   if (parser.isSet(size)) {
     o.size = parseSize(parser.value(size));
     if (!o.size.isValid()) {

@@ -11,6 +11,8 @@ struct StudioOptions {
   QString screenshot;  ///< PNG written once the first frame is drawn, empty for none
   QSize size;          ///< size of the 3D view in pixels, invalid to keep the default
   bool quit = false;   ///< exit after loading (and after the screenshot when one is asked for)
+  bool shells = false; ///< show the arms' reachable shells (View > Reachable shells)
+  bool window = false; ///< the screenshot shows the whole window, not only the 3D view
   bool help = false;   ///< --help or --version was given: print `message` and exit 0
   QString error;       ///< non-empty when the command line is wrong
   QString message;     ///< help or version text

@@ -27,13 +27,13 @@ void setSurfaceFormat() {
 }
 
 // Saves the first frame of the view; returns the exit code the screenshot mode ends with.
-int saveScreenshot(porter::gui::MainWindow& window, const QString& path, const QSize& size) {
-  const QImage image = window.sceneView()->grabImage();
+int saveScreenshot(porter::gui::MainWindow& window, const QString& path, const QSize& size, bool wholeWindow) {
+  const QImage image = wholeWindow ? window.grab().toImage() : window.sceneView()->grabImage();
   if (image.isNull()) {
     std::fprintf(stderr, "porter-studio: the 3D view produced no image\n");
     return 1;
   }
-  if (size.isValid() && image.size() != size)
+  if (!wholeWindow && size.isValid() && image.size() != size)
     std::fprintf(stderr, "porter-studio: the 3D view is %dx%d, not the %dx%d asked for\n", image.width(),
                  image.height(), size.width(), size.height());
   if (!image.save(path, "PNG")) {
@@ -72,13 +72,16 @@ int main(int argc, char** argv) {
     if (!loaded) std::fprintf(stderr, "porter-studio: cannot open %s\n", qPrintable(options.scene));
     if (!loaded && options.quit) return 1;  // nothing worth a picture
   }
+  if (options.shells) window.setShellsVisible(true);
   window.show();
+  // An interactive start offers what a crash left behind.
+  if (options.screenshot.isEmpty() && !options.quit) QTimer::singleShot(0, &window, &porter::gui::MainWindow::offerRecovery);
   if (!options.screenshot.isEmpty() || options.quit) {
     // Once the event loop runs the window is mapped and the GL context exists.
     QTimer::singleShot(0, &window, [&] {
       int code = loaded ? 0 : 1;
       if (!options.screenshot.isEmpty()) {
-        const int shot = saveScreenshot(window, options.screenshot, options.size);
+        const int shot = saveScreenshot(window, options.screenshot, options.size, options.window);
         if (code == 0) code = shot;
         if (!options.quit && options.size.isValid()) {
           // Interactive from here on: let the view resize with the window again.

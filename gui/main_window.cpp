@@ -27,6 +27,7 @@
 #include "core/scene.hpp"
 #include "core/scene_json.hpp"
 #include "gui/autosave.hpp"
+#include "gui/draggers.hpp"
 #include "gui/edit_overlay.hpp"
 #include "gui/log_panel.hpp"
 #include "gui/property_panel.hpp"
@@ -34,7 +35,6 @@
 #include "gui/scene_drawing.hpp"
 #include "gui/scene_tree.hpp"
 #include "gui/scene_view.hpp"
-#include "gui/inspector.hpp"
 
 namespace porter::gui {
 
@@ -87,7 +87,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   column->addWidget(view_, 1);
   setCentralWidget(centre);
   createDocks();
-  inspector_ = std::make_unique<Inspector>(this, view_, log_);
   createMenus();
   statusBar()->showMessage(tr("Ready"));
   resize(1200, 760);
@@ -157,7 +156,6 @@ void MainWindow::createMenus() {
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
   rebuildRecentMenu();  // so the menu is enabled or not from the start
   file->addSeparator();
-  file->addMenu(inspector_->exportMenu());
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -306,11 +304,11 @@ bool MainWindow::newScene() {
   Autosave::discard();
   currentFile_.clear();
   view_->setSceneRoot(nullptr);
-  inspector_->setScene(nullptr, nullptr);
   properties_->setDocument(nullptr, {}, {});
   if (doc_) undoGroup_->removeStack(doc_->undoStack());
   drawing_.reset();
   checker_.reset();
+  draggers_.reset();
   doc_.reset();
   root_ = nullptr;
   shellsGroup_ = nullptr;
@@ -337,7 +335,9 @@ void MainWindow::setDocument(std::unique_ptr<porter::Scene> scene, const QString
   if (doc_) undoGroup_->removeStack(doc_->undoStack());
   drawing_.reset();
   checker_.reset();
+  draggers_.reset();
   doc_ = std::move(doc);
+  draggers_ = std::make_unique<PlacementDraggers>(*doc_);
   checker_ = std::move(checker);
   drawing_ = std::move(drawing);
   undoGroup_->addStack(doc_->undoStack());
@@ -376,8 +376,8 @@ void MainWindow::rebuildScene() {
   root_->addChild(drawing_->node());
   shellsGroup_ = new osg::Group;
   root_->addChild(shellsGroup_);
+  root_->addChild(draggers_->node());
   view_->setSceneRoot(root_);
-  inspector_->setScene(&doc_->scene(), drawing_->node());
   tree_->showScene(doc_->scene());
   onCurrentChanged();
 }
@@ -391,6 +391,7 @@ void MainWindow::onCurrentChanged() {
   }
   updateFeedback();
   updateShells();
+  draggers_->follow();
   properties_->refresh();
   view_->update();
 }
@@ -424,6 +425,7 @@ void MainWindow::updateShells() {
 void MainWindow::onPartSelected(const ScenePart& part) {
   properties_->showPart(part);
   if (!doc_) return;
+  draggers_->attach(part);
   // Picking the start or the goal brings it into the view, to be edited and set again.
   if (part.kind == ScenePart::Kind::Start) doc_->setCurrent(doc_->scene().start, tr("Show start"));
   if (part.kind == ScenePart::Kind::Goal) doc_->setCurrent(doc_->scene().goal, tr("Show goal"));

@@ -28,13 +28,13 @@ struct Scene;
 namespace porter::gui {
 
 class Autosave;
+class PlacementDraggers;
 class LogPanel;
 class PropertyPanel;
 class SceneDocument;
 class SceneDrawing;
 class SceneTree;
 class SceneView;
-class Inspector;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -45,8 +45,6 @@ public:
   SceneView* sceneView() const { return view_; }
   LogPanel* logPanel() const { return log_; }
   SceneTree* sceneTree() const { return tree_; }
-  /// Planning, inspection and output (Planning, Timeline and Velocity space docks, File > Export).
-  Inspector* inspector() const { return inspector_.get(); }
   PropertyPanel* propertyPanel() const { return properties_; }
   /// The open scene's document, null when none is.
   SceneDocument* document() const { return doc_.get(); }
@@ -55,6 +53,8 @@ public:
   /// Feedback on the current configuration (empty when no scene is open).
   const EditFeedback& feedback() const { return feedback_; }
   Autosave* autosave() const { return autosave_; }
+  /// The draggers on the selected object or character, null when no scene is open.
+  PlacementDraggers* draggers() const { return draggers_.get(); }
   /// Absolute path of the open scene, empty for a new one.
   const QString& currentFile() const { return currentFile_; }
   /// The open scene, null when none is.
@@ -129,7 +129,7 @@ private:
   std::unique_ptr<SceneDocument> doc_;
   std::unique_ptr<EditChecker> checker_;
   std::unique_ptr<SceneDrawing> drawing_;
-  std::unique_ptr<Inspector> inspector_;
+  std::unique_ptr<PlacementDraggers> draggers_;
   osg::ref_ptr<osg::Group> root_;    ///< the drawing and the edit overlays
   osg::ref_ptr<osg::Group> shellsGroup_;
   EditFeedback feedback_;
