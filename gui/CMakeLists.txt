@@ -26,6 +26,7 @@ add_library(porter_gui STATIC
   timeline.cpp
   velocity_space_view.cpp
   frame_export.cpp
+  inspector.cpp
   autosave.cpp
   edit_commands.cpp
   edit_feedback.cpp

@@ -35,6 +35,7 @@
 #include "gui/scene_drawing.hpp"
 #include "gui/scene_tree.hpp"
 #include "gui/scene_view.hpp"
+#include "gui/inspector.hpp"
 
 namespace porter::gui {
 
@@ -87,6 +88,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   column->addWidget(view_, 1);
   setCentralWidget(centre);
   createDocks();
+  inspector_ = std::make_unique<Inspector>(this, view_, log_);
   createMenus();
   statusBar()->showMessage(tr("Ready"));
   resize(1200, 760);
@@ -156,6 +158,7 @@ void MainWindow::createMenus() {
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
   rebuildRecentMenu();  // so the menu is enabled or not from the start
   file->addSeparator();
+  file->addMenu(inspector_->exportMenu());
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -304,6 +307,7 @@ bool MainWindow::newScene() {
   Autosave::discard();
   currentFile_.clear();
   view_->setSceneRoot(nullptr);
+  inspector_->setScene(nullptr, nullptr);
   properties_->setDocument(nullptr, {}, {});
   if (doc_) undoGroup_->removeStack(doc_->undoStack());
   drawing_.reset();
@@ -378,6 +382,7 @@ void MainWindow::rebuildScene() {
   root_->addChild(shellsGroup_);
   root_->addChild(draggers_->node());
   view_->setSceneRoot(root_);
+  inspector_->setScene(&doc_->scene(), drawing_->node());
   tree_->showScene(doc_->scene());
   onCurrentChanged();
 }

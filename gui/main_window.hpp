@@ -35,6 +35,7 @@ class SceneDocument;
 class SceneDrawing;
 class SceneTree;
 class SceneView;
+class Inspector;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -45,6 +46,8 @@ public:
   SceneView* sceneView() const { return view_; }
   LogPanel* logPanel() const { return log_; }
   SceneTree* sceneTree() const { return tree_; }
+  /// Planning, inspection and output (Planning, Timeline and Velocity space docks, File > Export).
+  Inspector* inspector() const { return inspector_.get(); }
   PropertyPanel* propertyPanel() const { return properties_; }
   /// The open scene's document, null when none is.
   SceneDocument* document() const { return doc_.get(); }
@@ -130,6 +133,7 @@ private:
   std::unique_ptr<EditChecker> checker_;
   std::unique_ptr<SceneDrawing> drawing_;
   std::unique_ptr<PlacementDraggers> draggers_;
+  std::unique_ptr<Inspector> inspector_;
   osg::ref_ptr<osg::Group> root_;    ///< the drawing and the edit overlays
   osg::ref_ptr<osg::Group> shellsGroup_;
   EditFeedback feedback_;
