@@ -11,6 +11,11 @@
 
 namespace porter::planner {
 
+namespace magic {
+/// Smoothing attempts, after the first, when a trajectory frame is invalid (then the raw path is sampled).
+constexpr int kResmoothTries = 3;
+}  // namespace magic
+
 namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -89,8 +94,23 @@ bool PathPlanning::computePath(const StopFn& stop) {
 
 const Trajectory& PathPlanning::sample(double fps) {
   const auto t0 = std::chrono::steady_clock::now();
-  trajectory_ = sampleTrajectory(*space_, smooth_, scene_.parameters.vMax, scene_.parameters.aMax,
-                                 fps > 0 ? fps : scene_.parameters.fps);
+  const double rate = fps > 0 ? fps : scene_.parameters.fps;
+  auto invalidFrames = [&](const Trajectory& t) {
+    int bad = 0;
+    for (const VecX& q : t.frames) bad += !space_->isValid(q);
+    return bad;
+  };
+  trajectory_ = sampleTrajectory(*space_, smooth_, scene_.parameters.vMax, scene_.parameters.aMax, rate);
+  // Local paths are checked every collision step; a frame can still fall where a body grazes an obstacle between
+  // two checked configurations. Then the path is smoothed again from the raw one (other shortcuts), and as a last
+  // resort the raw path itself is sampled; the first trajectory whose every frame is valid is kept.
+  int bad = invalidFrames(trajectory_);
+  for (int attempt = 0; bad > 0 && attempt <= magic::kResmoothTries; ++attempt) {
+    const Path p = attempt < magic::kResmoothTries ? shortcut(*space_, raw_, smoothRng_, options_.shortcutIterations) : raw_;
+    Trajectory t = sampleTrajectory(*space_, p, scene_.parameters.vMax, scene_.parameters.aMax, rate);
+    const int b = invalidFrames(t);
+    if (b < bad) smooth_ = p, trajectory_ = std::move(t), bad = b;
+  }
   times_.trajectory = secondsSince(t0);
   return trajectory_;
 }
