@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "animation/grasp_feasibility.hpp"
+
 namespace porter::animation {
 
 namespace {
@@ -12,10 +14,13 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-Pipeline::Pipeline(const Scene& scene, PipelineOptions options)
-    : scene_(scene),
-      options_(std::move(options)),
-      planning_(std::make_unique<planner::PathPlanning>(scene, options_.planning)) {}
+Pipeline::Pipeline(const Scene& scene, PipelineOptions options) : scene_(scene), options_(std::move(options)) {
+  if (options_.graspFeasibility && !options_.planning.configurationFilter) {
+    library_ = loadLibrary(options_.motions);
+    options_.planning.configurationFilter = makeGraspFeasibilityFilter(scene_, library_);
+  }
+  planning_ = std::make_unique<planner::PathPlanning>(scene_, options_.planning);
+}
 
 Pipeline::~Pipeline() = default;
 
@@ -95,6 +100,7 @@ bool Pipeline::removeFailedEdge() {
   const planner::Trajectory& t = planning_->trajectory();
   const int k = tuning_.failedFrame;
   if (k < 0 || k >= static_cast<int>(t.frames.size())) return false;
+  planning_->avoid(t.frames[k]);
   return planning_->removeEdgeOfSegment(planning_->rawSegmentAt(t.frames[k]));
 }
 
@@ -106,19 +112,25 @@ bool Pipeline::run(const planner::StopFn& stop, const std::function<void(double)
   if (stage_ == PipelineStage::None)
     learn(stop, progress ? std::function<void(double)>([&](double f) { progress(0.5 * f); }) : nullptr);
   bool ok = false;
+  attempts_.clear();
   for (;;) {
     if (stop && stop()) {
       reason_ = "cancelled";
       break;
     }
-    if (!plan(stop)) break;
+    if (!plan(stop)) {
+      attempts_.push_back("no path: " + reason_);
+      break;
+    }
     animate();
     if (tune()) {
+      attempts_.push_back("tuned: " + std::to_string(before_.collidingFrames) + " colliding frames cleared");
       ok = true;
       break;
     }
     // Algorithm 3: drop the edge where tuning failed and search again, up to ntry times.
     const std::string why = reason_;
+    attempts_.push_back("tuning failed at frame " + std::to_string(tuning_.failedFrame) + ": " + why);
     if (retries_ >= ntry()) {
       reason_ = "tuning failed after " + std::to_string(retries_) + " replanning attempts: " + why;
       break;

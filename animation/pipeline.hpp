@@ -21,6 +21,9 @@ struct PipelineOptions {
   std::string motions;       ///< motion library folder; empty: the built-in one
   int ntry = -1;             ///< replanning attempts after a tuning failure (Algorithm 3); < 0: the scene's
   TuningOptions tuning;
+  /// Stage I keeps only configurations whose grasps the arms' IK reaches from walking postures
+  /// (animation/grasp_feasibility.hpp), unless planning.configurationFilter is set already.
+  bool graspFeasibility = true;
 };
 
 /// Seconds per stage (the rows of the paper's Tables II–V, plus learning).
@@ -54,6 +57,8 @@ public:
   PipelineStage stage() const { return stage_; }
   const std::string& reason() const { return reason_; }
   int retries() const { return retries_; }
+  /// What became of each attempt of run(), in order (why tuning failed, which edge went, or success).
+  const std::vector<std::string>& attempts() const { return attempts_; }
   const PipelineTimes& times() const { return times_; }
 
   planner::PathPlanning& planning() { return *planning_; }
@@ -82,6 +87,7 @@ private:
   PipelineStage stage_ = PipelineStage::None;
   std::string reason_;
   int retries_ = 0;
+  std::vector<std::string> attempts_;
   int ntry() const { return options_.ntry >= 0 ? options_.ntry : scene_.parameters.ntry; }
 };
 

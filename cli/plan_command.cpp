@@ -47,7 +47,6 @@ int runPlan(const std::vector<std::string>& args) {
 
   const Scene scene = loadScene(file);
   // Stage I keeps only configurations whose grasps the arms' IK closes (animation/grasp_feasibility.hpp).
-  po.planning.configurationFilter = animation::makeGraspFeasibilityFilter(scene, animation::loadLibrary(po.motions));
   animation::Pipeline pipe(scene, po);
   bool ok = false;
   if (stage == "tune") {
@@ -106,7 +105,10 @@ int runPlan(const std::vector<std::string>& args) {
                                      {"blocks_tuned", tr.blocksTuned},
                                      {"blocks_failed", tr.blocksFailed},
                                      {"collision_checks", tr.collisionChecks}};
+  }
+  if (stage == "tune") {
     report["retries"] = pipe.retries();
+    report["attempts"] = pipe.attempts();
   }
   report["stages"]["total"] = {{"seconds", stage == "tune" ? t.total
                                                           : t.learn + t.path + t.trajectory + t.locomotion + t.manipulation}};

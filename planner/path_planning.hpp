@@ -12,6 +12,13 @@
 
 namespace porter::planner {
 
+namespace magic {
+/// Failure recovery: a new guide keeps the object this far (m) from where tuning failed...
+constexpr double kAvoidRadius = 0.6;
+/// ...unless the place is this close (m) to the object's start or goal, which no path can avoid.
+constexpr double kAvoidKeepClear = 1.0;
+}  // namespace magic
+
 struct PathPlanningOptions {
   std::string planner;          ///< empty: the scene's
   std::uint64_t seed = 0;       ///< 0: the scene's
@@ -41,6 +48,11 @@ public:
   /// Failure recovery: removes the roadmap edge under local path `segment` of the raw path (the one
   /// computePath found before smoothing, whose waypoints are roadmap nodes). False when there is none.
   bool removeEdgeOfSegment(int segment);
+  /// Failure recovery, second resort: marks where the object is in reduced configuration q as a place to keep
+  /// away from. When a query then finds no path on the roadmap, a new guide that keeps the object
+  /// magic::kAvoidRadius from every marked place (except near the start and the goal) seeds the roadmap, and the
+  /// query runs again: after the edges under a failure are gone, the roadmap may not know the other way round.
+  void avoid(const VecX& q);
   /// The raw-path segment whose local path contains arc length `s` of the smoothed path (approximately: the
   /// segment nearest to that configuration).
   int rawSegmentAt(const VecX& q) const;
@@ -77,6 +89,9 @@ private:
   std::string reason_;
   bool loaded_ = false;
   Rng smoothRng_;
+  std::vector<Vec3> avoided_;
+  std::size_t reguidedFor_ = 0;  // avoided_.size() when the guide was last recomputed
+  bool reguide();
 };
 
 }  // namespace porter::planner

@@ -24,8 +24,9 @@ constexpr double kStandingTravel = 0.05, kStandingTurn = 0.1;
 constexpr double kDefaultCycle = 1.2;
 // Fixed-point iterations that make a cycle's length agree with the frequency of its own mean velocity.
 constexpr int kCycleIterations = 3;
-// A heel or toe may sink this far (m) below its rest-pose height before the root is lifted.
-constexpr double kGroundTolerance = 0.002;
+// Heels and toes are kept this far (m) above their rest-pose height (negative: below it). The rest pose stands
+// a hair above the floor; a millimetre more keeps blended stances out of it (1 mm is the contact tolerance).
+constexpr double kGroundTolerance = -0.001;
 // Frames over which a root lift rises and falls (each side).
 constexpr int kGroundLiftWindow = 3;
 // Largest table row (root height, pelvis quaternion, joint channels) the allocation-free blend supports.

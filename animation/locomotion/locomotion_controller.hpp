@@ -133,7 +133,7 @@ private:
 };
 
 /// Raises the root (free-flyer z) of `frames` smoothly wherever a heel or toe frame sinks below its height in
-/// `rest` (less a 2 mm tolerance). frames: configurations of size model.nq().
+/// `rest` (plus a millimetre). frames: configurations of size model.nq().
 void liftAboveGround(const Model& model, const VecX& rest, std::vector<VecX>& frames);
 
 /// Foot sliding of an animation of `model` (a mannequin with frames l_heel, l_toe, r_heel, r_toe): for each
