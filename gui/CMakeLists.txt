@@ -42,5 +42,5 @@ target_link_libraries(porter_gui PUBLIC porter_animation Qt6::Widgets Qt6::OpenG
 target_compile_definitions(porter_gui PRIVATE PORTER_VERSION="${PROJECT_VERSION}")
 
 add_executable(porter-studio main.cpp)
-target_link_libraries(porter-studio PRIVATE porter_gui)
+target_link_libraries(porter-studio PRIVATE porter_gui porter_plugins)
 target_compile_definitions(porter-studio PRIVATE PORTER_VERSION="${PROJECT_VERSION}")

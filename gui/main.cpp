@@ -10,6 +10,7 @@
 #include "gui/log_panel.hpp"
 #include "gui/main_window.hpp"
 #include "gui/scene_view.hpp"
+#include "plugins/host/plugin_loader.hpp"
 
 namespace {
 
@@ -63,6 +64,8 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  // Plugins before the window: the planning panel lists plannerNames(), plugin planners included.
+  porter::plugins::loadPlugins();
   porter::gui::MainWindow window;
   // A fixed view size makes the screenshot exactly the size asked for, whatever the docks take.
   if (options.size.isValid()) window.sceneView()->setFixedSize(options.size);
