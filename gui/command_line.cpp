@@ -30,7 +30,8 @@ StudioOptions parseStudioOptions(const QStringList& arguments) {
   const QCommandLineOption quit("quit", "Exit once loaded (and after --screenshot).");
   const QCommandLineOption shells("shells", "Show the arms' reachable shells.");
   const QCommandLineOption window("window", "The screenshot shows the whole window (docks too).");
-  parser.addOptions({screenshot, size, quit, shells, window});
+  const QCommandLineOption run("run", "Build the roadmap, then plan, animate and tune, before anything else.");
+  parser.addOptions({screenshot, size, quit, shells, window, run});
 
   StudioOptions o;
   if (!parser.parse(arguments)) {
@@ -52,6 +53,11 @@ StudioOptions parseStudioOptions(const QStringList& arguments) {
   o.quit = parser.isSet(quit);
   o.shells = parser.isSet(shells);
   o.window = parser.isSet(window);
+  o.run = parser.isSet(run);
+  if (o.run && o.scene.isEmpty()) {
+    o.error = "--run needs a scene file";
+    return o;
+  }
   if (parser.isSet(size)) {
     o.size = parseSize(parser.value(size));
     if (!o.size.isValid()) {

@@ -13,6 +13,7 @@ struct StudioOptions {
   bool quit = false;   ///< exit after loading (and after the screenshot when one is asked for)
   bool shells = false; ///< show the arms' reachable shells (View > Reachable shells)
   bool window = false; ///< the screenshot shows the whole window, not only the 3D view
+  bool run = false;    ///< run every stage (learn, plan, animate, tune) once the scene is open
   bool help = false;   ///< --help or --version was given: print `message` and exit 0
   QString error;       ///< non-empty when the command line is wrong
   QString message;     ///< help or version text

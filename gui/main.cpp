@@ -1,4 +1,4 @@
-// porter-studio [SCENE.json] [--screenshot FILE.png --size WxH --quit]
+// porter-studio [SCENE.json] [--run] [--screenshot FILE.png --size WxH --quit]
 #include <QApplication>
 #include <QImage>
 #include <QSurfaceFormat>
@@ -9,6 +9,8 @@
 #include "gui/command_line.hpp"
 #include "gui/log_panel.hpp"
 #include "gui/main_window.hpp"
+#include "gui/inspector.hpp"
+#include "gui/planning_panel.hpp"
 #include "gui/scene_view.hpp"
 #include "plugins/host/plugin_loader.hpp"
 
@@ -25,6 +27,20 @@ void setSurfaceFormat() {
   format.setStencilBufferSize(8);
   format.setSamples(4);  // a request: Qt falls back to no multisampling where it is missing
   QSurfaceFormat::setDefaultFormat(format);
+}
+
+// Runs every stage through the inspector as its buttons would, each after the one before succeeded; true when
+// tuning ran. The window stays responsive meanwhile (waitIdle processes events).
+bool runAllStages(porter::gui::MainWindow& window) {
+  porter::gui::Inspector* insp = window.inspector();
+  if (!insp) return false;
+  using porter::gui::Stage;
+  for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune}) {
+    if (!insp->run(s)) return false;
+    insp->waitIdle();
+    if (insp->doneStage() < static_cast<int>(s)) return false;
+  }
+  return true;
 }
 
 // Saves the first frame of the view; returns the exit code the screenshot mode ends with.
@@ -79,10 +95,16 @@ int main(int argc, char** argv) {
   window.show();
   // An interactive start offers what a crash left behind.
   if (options.screenshot.isEmpty() && !options.quit) QTimer::singleShot(0, &window, &porter::gui::MainWindow::offerRecovery);
+  if (options.run && loaded && options.screenshot.isEmpty() && !options.quit)
+    QTimer::singleShot(0, &window, [&] { runAllStages(window); });
   if (!options.screenshot.isEmpty() || options.quit) {
     // Once the event loop runs the window is mapped and the GL context exists.
     QTimer::singleShot(0, &window, [&] {
       int code = loaded ? 0 : 1;
+      if (options.run && loaded && !runAllStages(window)) {
+        std::fprintf(stderr, "porter-studio: the stages did not all run (see the log panel)\n");
+        code = 1;
+      }
       if (!options.screenshot.isEmpty()) {
         const int shot = saveScreenshot(window, options.screenshot, options.size, options.window);
         if (code == 0) code = shot;

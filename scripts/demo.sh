@@ -12,11 +12,12 @@ out="${2:-out/$(basename "$scene" .json)}"
 ./build/cli/porter info "$scene"
 ./build/cli/porter plan "$scene" --out "$out" || echo "porter plan failed: see $out/report.json (reason, attempts)"
 if [ -n "${DISPLAY:-}" ] && [ -x build/gui/porter-studio ]; then
-  exec ./build/gui/porter-studio "$scene"
+  # The studio runs the same stages again (same seed, same animation) so that each can be inspected and rerun.
+  exec ./build/gui/porter-studio "$scene" --run
 fi
 if [ -x build/gui/porter-studio ] && command -v xvfb-run >/dev/null 2>&1; then
-  xvfb-run -a -s "-screen 0 1280x800x24" ./build/gui/porter-studio "$scene" --screenshot "$out/studio.png" \
-    --size 1280x800 --quit 2>/dev/null || true
+  xvfb-run -a -s "-screen 0 1400x900x24" ./build/gui/porter-studio "$scene" --run --window \
+    --screenshot "$out/studio.png" --size 900x640 --quit 2>/dev/null || true
 fi
 echo "no display; outputs:"
 ls -1 "$out"/* | sed "s/^/  /"

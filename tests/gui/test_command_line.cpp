@@ -15,7 +15,7 @@ namespace {
 int runStudio(const QStringList& args, QString* errors = nullptr) {
   QProcess p;
   p.start(PORTER_STUDIO_EXE, args);
-  if (!p.waitForFinished(20000)) {
+  if (!p.waitForFinished(60000)) {
     p.kill();
     p.waitForFinished();
     return -1;
@@ -43,6 +43,16 @@ private slots:
     QVERIFY(!parseStudioOptions({"porter-studio", "a.json", "b.json"}).error.isEmpty());
     QVERIFY(!parseStudioOptions({"porter-studio", "--bogus"}).error.isEmpty());
     QVERIFY(!parseSize("12x").isValid());
+    QVERIFY(!parseStudioOptions({"porter-studio", "--run"}).error.isEmpty());  // --run needs a scene
+  }
+
+  void runDoesEveryStageBeforeTheScreenshot() {
+    QVERIFY(parseStudioOptions({"porter-studio", "a.json", "--run"}).run);
+    QTemporaryDir dir;
+    QString errors;
+    const QString scene = QString(PORTER_DATA_DIR) + "/scenes/workout.json";
+    QCOMPARE(runStudio({scene, "--run", "--screenshot", dir.filePath("s.png"), "--size", "320x240", "--quit"}, &errors), 0);
+    QVERIFY2(!errors.contains("porter-studio:"), qPrintable(errors));
   }
 
   void screenshotHasTheRequestedSize() {
