@@ -84,7 +84,9 @@ bool Pipeline::tune() {
   before_ = findResidualCollisions(*world_, animation_);
   // Each retry tunes with its own stream of the one seed.
   tuning_ = tuneAnimation(*world_, animation_, before_, planning_->seed() * 1000003ULL + retries_, options_.tuning);
-  after_ = tuning_.success && before_.collidingFrames == 0 ? before_ : findResidualCollisions(*world_, animation_);
+  // TUNING re-checks every frame it wrote, and left the others as they were: on success nothing collides, and
+  // only a failure needs the whole animation checked again (for the report and the studio's timeline).
+  after_ = tuning_.success ? ResidualReport{} : findResidualCollisions(*world_, animation_);
   times_.residual = since(t0);
   if (after_.collidingFrames > 0) {
     if (tuning_.failedFrame < 0 && !after_.collisions.empty()) tuning_.failedFrame = after_.collisions.front().frame;

@@ -30,25 +30,30 @@ std::vector<CollisionBlock> groupIntoBlocks(const std::vector<ChainCollision>& c
   return blocks;
 }
 
-ResidualReport findResidualCollisions(BodyWorld& world, const Animation& anim) {
-  ResidualReport r;
-  for (int k = 0; k < anim.numFrames(); ++k) {
+std::vector<ChainCollision> collisionsInFrames(BodyWorld& world, const Animation& anim, int first, int last) {
+  std::vector<ChainCollision> out;
+  for (int k = first; k <= last; ++k) {
     world.placeFrame(anim, k);
-    bool any = false;
     for (int c = 0; c < world.numCharacters(); ++c)
       for (Chain chain : {Chain::Locomotion, Chain::Grasp, Chain::Adaptability})
-        if (world.chainCollides(c, chain)) {
-          r.collisions.push_back({k, c, chain});
-          any = true;
-        }
+        if (world.chainCollides(c, chain)) out.push_back({k, c, chain});
     // The object against the environment: stage I checked it at its resolution only; charge it to the grasp
     // chain of the first carrier.
-    if (world.numCharacters() > 0 && world.world().collidesWithEnvironment(world.objectGroup())) {
-      r.collisions.push_back({k, 0, Chain::Grasp});
-      any = true;
-    }
-    r.collidingFrames += any;
+    if (world.numCharacters() > 0 && world.world().collidesWithEnvironment(world.objectGroup()))
+      out.push_back({k, 0, Chain::Grasp});
   }
+  return out;
+}
+
+ResidualReport findResidualCollisions(BodyWorld& world, const Animation& anim) {
+  ResidualReport r;
+  r.collisions = collisionsInFrames(world, anim, 0, anim.numFrames() - 1);
+  int last = -1;
+  for (const ChainCollision& c : r.collisions)
+    if (c.frame != last) {
+      ++r.collidingFrames;
+      last = c.frame;
+    }
   r.blocks = groupIntoBlocks(r.collisions);
   return r;
 }

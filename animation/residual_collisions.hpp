@@ -30,6 +30,8 @@ struct ResidualReport {
 /// Checks every frame: every body of every character and the object against the environment, characters against
 /// each other and the object (but a grasping hand with its object), and non-adjacent bodies of one character.
 ResidualReport findResidualCollisions(BodyWorld& world, const Animation& anim);
+/// The same per-frame check on frames [first, last] only (inclusive), in frame order.
+std::vector<ChainCollision> collisionsInFrames(BodyWorld& world, const Animation& anim, int first, int last);
 
 /// Groups per-frame collisions of one (character, chain) into blocks of contiguous frames.
 std::vector<CollisionBlock> groupIntoBlocks(const std::vector<ChainCollision>& collisions);

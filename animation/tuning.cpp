@@ -27,20 +27,6 @@ CollisionBlock stillColliding(BodyWorld& world, const Animation& anim, const Col
   return r;
 }
 
-// Residual collisions of every chain on frames [lo, hi] only.
-std::vector<ChainCollision> collisionsIn(BodyWorld& world, const Animation& anim, int lo, int hi) {
-  std::vector<ChainCollision> out;
-  for (int k = lo; k <= hi; ++k) {
-    world.placeFrame(anim, k);
-    for (int c = 0; c < world.numCharacters(); ++c)
-      for (Chain chain : {Chain::Locomotion, Chain::Grasp, Chain::Adaptability})
-        if (world.chainCollides(c, chain)) out.push_back({k, c, chain});
-    if (world.numCharacters() > 0 && world.world().collidesWithEnvironment(world.objectGroup()))
-      out.push_back({k, 0, Chain::Grasp});
-  }
-  return out;
-}
-
 }  // namespace
 
 TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualReport& before, std::uint64_t seed,
@@ -112,7 +98,7 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
   for (const CollisionBlock& b : before.blocks)
     if (b.chain == Chain::Adaptability && !tuneOne(b)) return finish();
   if (changedHi >= changedLo)
-    for (const CollisionBlock& b : groupIntoBlocks(collisionsIn(world, anim, changedLo, changedHi)))
+    for (const CollisionBlock& b : groupIntoBlocks(collisionsInFrames(world, anim, changedLo, changedHi)))
       if (b.chain == Chain::Grasp && !tuneOne(b)) return finish();
   changedLo = std::min(changedLo, graspLo);
   changedHi = std::max(changedHi, graspHi);
@@ -120,7 +106,7 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
   // Every frame tuning wrote is checked once more, every chain of every character: a tuned arm or spine can
   // reach into a neighbour.
   if (changedHi >= changedLo)
-    for (const ChainCollision& cc : collisionsIn(world, anim, changedLo, changedHi)) {
+    for (const ChainCollision& cc : collisionsInFrames(world, anim, changedLo, changedHi)) {
       ++r.blocksFailed;
       fail(cc.frame, std::string("tuning left the ") + chainName(cc.chain) + " chain of " +
                          scene.characters[cc.character].name + " colliding in frame " + std::to_string(cc.frame));
