@@ -56,14 +56,20 @@ bool Pipeline::resample(double fps) {
   return true;
 }
 
-bool Pipeline::animate() {
+bool Pipeline::animate(const planner::StopFn& stop) {
   if (stage_ < PipelineStage::Planned) {
     reason_ = "animate needs a planned trajectory";
     return false;
   }
   if (library_.empty()) library_ = loadLibrary(options_.motions);
-  generate_ = GenerateReport{};
-  animation_ = generateAnimation(planning_->space().system(), planning_->trajectory(), library_, generate_);
+  GenerateReport report;
+  Animation made = generateAnimation(planning_->space().system(), planning_->trajectory(), library_, report);
+  if (stop && stop()) {
+    reason_ = "cancelled";
+    return false;
+  }
+  generate_ = report;
+  animation_ = std::move(made);
   untuned_ = animation_;
   times_.locomotion = generate_.locomotionSeconds;
   times_.manipulation = generate_.manipulationSeconds;
@@ -73,17 +79,25 @@ bool Pipeline::animate() {
   return true;
 }
 
-bool Pipeline::tune() {
+bool Pipeline::tune(const planner::StopFn& stop) {
   if (stage_ < PipelineStage::Animated) {
     reason_ = "tune needs an animation";
     return false;
   }
   const auto t0 = std::chrono::steady_clock::now();
   if (!world_) world_ = std::make_unique<BodyWorld>(scene_);
-  animation_ = untuned_;  // rerunnable: always tune what GENERATEANIMATION made
-  before_ = findResidualCollisions(*world_, animation_);
+  Animation tuned = untuned_;  // rerunnable: always tune what GENERATEANIMATION made
+  ResidualReport before = findResidualCollisions(*world_, tuned);
   // Each retry tunes with its own stream of the one seed.
-  tuning_ = tuneAnimation(*world_, animation_, before_, planning_->seed() * 1000003ULL + retries_, options_.tuning);
+  TuningReport report =
+      tuneAnimation(*world_, tuned, before, planning_->seed() * 1000003ULL + retries_, options_.tuning, stop);
+  if (stop && stop()) {  // cancelled: the last tuning's results stay
+    reason_ = "cancelled";
+    return false;
+  }
+  animation_ = std::move(tuned);
+  before_ = std::move(before);
+  tuning_ = std::move(report);
   // TUNING re-checks every frame it wrote, and left the others as they were: on success nothing collides, and
   // only a failure needs the whole animation checked again (for the report and the studio's timeline).
   after_ = tuning_.success ? ResidualReport{} : findResidualCollisions(*world_, animation_);
@@ -124,10 +138,17 @@ bool Pipeline::run(const planner::StopFn& stop, const std::function<void(double)
       attempts_.push_back("no path: " + reason_);
       break;
     }
-    animate();
-    if (tune()) {
+    if (!animate(stop)) {
+      attempts_.push_back("cancelled");
+      break;
+    }
+    if (tune(stop)) {
       attempts_.push_back("tuned: " + std::to_string(before_.collidingFrames) + " colliding frames cleared");
       ok = true;
+      break;
+    }
+    if (stop && stop()) {  // tune() said "cancelled"
+      attempts_.push_back("cancelled");
       break;
     }
     // Algorithm 3: drop the edge where tuning failed and search again, up to ntry times.

@@ -45,10 +45,12 @@ public:
   bool plan(const planner::StopFn& stop = nullptr);
   /// SAMPLING again at another frame rate, keeping the path (the paper times each scene at two rates).
   bool resample(double fps);
-  /// GENERATEANIMATION on the current trajectory.
-  bool animate();
-  /// Finds the residual collisions of the animation, then TUNING. False with reason() when a block stays.
-  bool tune();
+  /// GENERATEANIMATION on the current trajectory. A stop() seen by the end leaves the last results as they were
+  /// and returns false with reason() "cancelled".
+  bool animate(const planner::StopFn& stop = {});
+  /// Finds the residual collisions of the animation, then TUNING. False with reason() when a block stays;
+  /// a stop() between blocks leaves the last results as they were and returns false with reason() "cancelled".
+  bool tune(const planner::StopFn& stop = {});
   /// Failure recovery: removes the roadmap edge under the frame where tuning failed. False when there is none.
   bool removeFailedEdge();
   /// Every stage, with replanning after tuning failures (Algorithm 3). False with reason() on failure.

@@ -30,7 +30,7 @@ CollisionBlock stillColliding(BodyWorld& world, const Animation& anim, const Col
 }  // namespace
 
 TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualReport& before, std::uint64_t seed,
-                           const TuningOptions& options) {
+                           const TuningOptions& options, const std::function<bool()>& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t checks0 = world.checks();
   TuningReport r;
@@ -70,6 +70,10 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
   Rng rng(seed);
   int changedLo = anim.numFrames(), changedHi = -1;
   const auto tuneOne = [&](const CollisionBlock& found) {
+    if (stop && stop()) {
+      fail(found.first, "cancelled");
+      return false;
+    }
     const CollisionBlock b = stillColliding(world, anim, found);
     if (b.first < 0) return true;  // an earlier block's tuning cleared it
     Rng blockRng = rng.split();

@@ -4,6 +4,7 @@
 // Random Loop Generator (§3.1.3), the object active and the arms passive, IK closing every loop. Locomotion
 // collisions are not tuned: the pipeline removes the roadmap edge and plans again (§5.4).
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,8 @@ struct TuningReport {
 
 /// Tunes `anim` in place so that the collisions of `before` (found on `anim` by findResidualCollisions) are gone.
 /// Every random choice flows from `seed`. world: the scene's body world (its placement is left changed).
+/// stop: polled before each block; when true, tuning ends unsuccessful with reason "cancelled".
 TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualReport& before, std::uint64_t seed,
-                           const TuningOptions& options = {});
+                           const TuningOptions& options = {}, const std::function<bool()>& stop = {});
 
 }  // namespace porter::animation
