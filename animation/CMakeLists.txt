@@ -18,6 +18,7 @@ add_library(porter_animation
   ik/human_arm_ik.cpp
   ik/robot_arm_ik.cpp
   ik/numeric_arm_ik.cpp
+  ik/robot_ik.cpp
   motion/clip_analysis.cpp
   motion/retarget.cpp
   motion/gait_model.cpp

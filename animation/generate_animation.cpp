@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "animation/ik/human_arm_ik.hpp"
-#include "animation/ik/robot_arm_ik.hpp"
+#include "animation/ik/robot_ik.hpp"
 #include "animation/locomotion/locomotion_controller.hpp"
 #include "core/kinematics.hpp"
 #include "core/paths.hpp"
@@ -113,9 +113,9 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
     const Character& ch = sys.character(c);
     const Arm* arm = findArm(ch, g.arm);
     std::unique_ptr<HumanArmIK> human;
-    std::unique_ptr<RobotArmIK> robot;
+    std::unique_ptr<RobotIK> robot;  // analytic 6R when the arm fits it, numerical otherwise
     if (ch.kind == CharacterKind::Mannequin) human = std::make_unique<HumanArmIK>(ch.model, *arm);
-    else robot = std::make_unique<RobotArmIK>(ch.model, *arm);
+    else robot = std::make_unique<RobotIK>(ch.model, *arm);
     IkOptions opt;
     Data d(ch.model);
     const Shrug shrug = human ? shrugOf(ch, *arm) : Shrug{};

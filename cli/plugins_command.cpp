@@ -7,6 +7,7 @@
 #include "cli/options.hpp"
 #include "core/character_loader.hpp"
 #include "planner/planner.hpp"
+#include "planner/steering/steering_registry.hpp"
 #include "plugins/host/plugin_loader.hpp"
 
 namespace porter::cli {
@@ -22,9 +23,11 @@ int runPlugins(const std::vector<std::string>& args) {
     j["plugins"] = nlohmann::json::array();
     for (const auto& r : records)
       j["plugins"].push_back({{"name", r.name}, {"path", r.path}, {"loaded", r.loaded}, {"error", r.error},
-                              {"planners", r.planners}, {"character_loaders", r.characterLoaders}});
+                              {"planners", r.planners}, {"character_loaders", r.characterLoaders},
+                              {"steering_methods", r.steeringMethods}});
     j["planners"] = planner::plannerNames();
     j["character_loaders"] = characterLoaderExtensions();
+    j["steering_methods"] = planner::steeringMethodNames();
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -42,7 +45,17 @@ int runPlugins(const std::vector<std::string>& args) {
     };
     list("planners", r.planners);
     list("character loaders", r.characterLoaders);
+    list("steering methods", r.steeringMethods);
   }
+  // What a scene can name, built-ins and plugins' alike.
+  auto all = [](const char* what, const std::vector<std::string>& v) {
+    std::cout << what << ":";
+    for (const auto& s : v) std::cout << " " << s;
+    std::cout << "\n";
+  };
+  all("planners", planner::plannerNames());
+  all("steering methods", planner::steeringMethodNames());
+  all("character loaders", characterLoaderExtensions());
   return 0;
 }
 

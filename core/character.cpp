@@ -173,6 +173,7 @@ Character loadCharacter(const std::string& path, double height) {
     c.arms.push_back(std::move(a));
   }
   c.turningRadius = root.number("turning_radius", 0.0) * s;
+  c.steering = root.string("steering", "");  // checked against the planner's registry when planning
   return c;
 }
 

@@ -33,6 +33,7 @@ struct Character {
   Shape locomotionBound;
   std::vector<Arm> arms;
   double turningRadius = 0;  ///< Reeds–Shepp minimal turning radius (robots), metres
+  std::string steering;      ///< steering method of the base by name (planner's registry); empty: by kind
   std::string sourceFile;
 
   /// Height of the root joint above the floor at rest.

@@ -701,6 +701,7 @@ std::string compareScenes(const Scene& a, const Scene& b, double tol) {
     c.str(w + "/name", a.characters[k].name, b.characters[k].name);
     c.str(w + "/type", a.characters[k].type, b.characters[k].type);
     c.num(w + "/height", a.characters[k].height, b.characters[k].height);
+    c.str(w + "/steering", a.characters[k].steering, b.characters[k].steering);
   }
   c.config("/start", a.start, b.start);
   c.config("/goal", a.goal, b.goal);

@@ -95,6 +95,7 @@ struct CharacterInstance {
   std::string type;    ///< a data file type ("mannequin", "mobile_manipulator") or a path to a character file
   double height = 0;   ///< metres; 0 keeps the file's height
   std::shared_ptr<const Character> character;  ///< derived: the loaded character (loadSceneAssets)
+  std::string steering;  ///< steering method of its base by name (planner's registry); empty: the character's
 };
 
 /// Object part of a reduced configuration. Roll and pitch stay 0 when the object is kept horizontal.

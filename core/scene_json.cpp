@@ -236,11 +236,12 @@ Scene readScene(const json& doc, const std::string& file) {
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const JsonNode cn = cs[i];
     cn.requireObject();
-    onlyKeys(cn, {"name", "type", "height"});
+    onlyKeys(cn, {"name", "type", "height", "steering"});
     CharacterInstance ci;
     ci.name = nonEmpty(cn["name"]);
     ci.type = nonEmpty(cn["type"]);
     if (cn.has("height")) ci.height = nonNegative(cn["height"]);
+    if (cn.has("steering")) ci.steering = nonEmpty(cn["steering"]);  // checked against the registry by the planner
     s.characters.push_back(std::move(ci));
   }
 
@@ -484,6 +485,7 @@ json sceneToJson(const Scene& s) {
   for (const CharacterInstance& c : s.characters) {
     json cj = {{"name", c.name}, {"type", c.type}};
     if (c.height > 0) cj["height"] = r9(c.height);
+    if (!c.steering.empty()) cj["steering"] = c.steering;
     cs.push_back(std::move(cj));
   }
   j["characters"] = std::move(cs);

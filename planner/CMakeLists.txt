@@ -16,5 +16,6 @@ add_library(porter_planner
   steering/bezier_steering.cpp
   steering/reeds_shepp.cpp
   steering/straight_line.cpp
+  steering/steering_registry.cpp
 )
 target_link_libraries(porter_planner PUBLIC porter_core)

@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "planner/steering/bezier_steering.hpp"
-#include "planner/steering/reeds_shepp.hpp"
+#include "planner/steering/steering_registry.hpp"
 
 namespace porter::planner {
 
@@ -65,6 +65,30 @@ ReducedSystem::ReducedSystem(const Scene& scene) : scene_(scene) {
     for (const Vec3& v : scene.object.mesh->vertices) r = std::max(r, v.norm());
     rotationWeight_ = r;
   }
+  // Each base's steering method, by name from the registry (a plugin's too).
+  for (int c = 0; c < numCharacters(); ++c) {
+    const CharacterInstance& ci = scene.characters[c];
+    std::string file = scene.sourceFile, where = "/characters/" + std::to_string(c) + "/steering";
+    std::string name = ci.steering;
+    if (name.empty() && !ci.character->steering.empty())
+      name = ci.character->steering, file = ci.character->sourceFile, where = "/steering";
+    if (name.empty()) name = defaultSteeringMethod(ci.character->kind);
+    const SteeringMethod* m = findSteeringMethod(name);
+    if (!m) {
+      std::string known;
+      for (const std::string& n : steeringMethodNames()) known += (known.empty() ? "" : ", ") + n;
+      throw Error(file, where, "unknown steering method '" + name + "' (known: " + known + ")");
+    }
+    SteeringContext ctx;
+    ctx.character = ci.character.get();
+    ctx.turningRadius = turningRadius(c);
+    ctx.bezierDistance = scene.parameters.bezierDistance;
+    std::unique_ptr<PlanarSteering> s = m->make(ctx);
+    if (!s) throw Error(file, where, "steering method '" + name + "' made no steering object");
+    steeringNames_.push_back(name);
+    steering_.push_back(std::move(s));
+    symmetric_.push_back(m->symmetric);
+  }
 }
 
 bool ReducedSystem::withinBounds(const VecX& q) const {
@@ -114,7 +138,7 @@ double ReducedSystem::turningRadius(int c) const {
 
 bool ReducedSystem::forwardFeasible(const VecX& a, const VecX& b) const {
   for (int c = 0; c < numCharacters(); ++c) {
-    if (!isMannequin(c)) continue;
+    if (!isMannequin(c) || symmetric_[c]) continue;
     const Vec3 pa = base(a, c), pb = base(b, c);
     const Vec2 chord = pb.head<2>() - pa.head<2>();
     const double len = chord.norm();
@@ -132,7 +156,7 @@ CompositePath ReducedSystem::steer(const VecX& a, const VecX& b) const { return 
 
 bool ReducedSystem::hasForwardOnlyBodies() const {
   for (int c = 0; c < numCharacters(); ++c)
-    if (isMannequin(c)) return true;
+    if (!symmetric_[c]) return true;
   return false;
 }
 
@@ -145,15 +169,19 @@ CompositePath::CompositePath(const ReducedSystem& sys, const VecX& a, const VecX
     std::unique_ptr<PlanarPath> p;
     if (same) {
       p = std::make_unique<StillPath>(pa);
-    } else if (sys.isMannequin(c)) {
-      // The user distance of §5.1, shortened on short steps so that a step aside doesn't loop.
-      const double chord = std::hypot(pb.x - pa.x, pb.y - pa.y);
-      const double handle = std::min(sys.scene().parameters.bezierDistance, magic::kBezierHandleShare * chord);
-      auto bz = std::make_unique<BezierPath>(bezierSteer(pa, pb, std::max(handle, 1e-3)));
-      maxMannequinCurvature_ = std::max(maxMannequinCurvature_, bz->maxCurvature());
-      p = std::move(bz);
     } else {
-      p = std::make_unique<ReedsSheppPath>(reedsShepp(pa, pb, sys.turningRadius(c)));
+      p = sys.steering(c).steer(pa, pb);
+      if (!p) throw Error("steering method '" + sys.steeringName(c) + "' returned no path");
+      if (sys.isMannequin(c)) {
+        // The walker's sharpest turn: Bezier curves know theirs, other curves are sampled.
+        if (const auto* bz = dynamic_cast<const BezierPath*>(p.get())) {
+          maxMannequinCurvature_ = std::max(maxMannequinCurvature_, bz->maxCurvature());
+        } else {
+          for (int k = 0; k <= magic::kCurvatureSamples; ++k)
+            maxMannequinCurvature_ = std::max(
+                maxMannequinCurvature_, std::abs(p->curvature(p->length() * k / magic::kCurvatureSamples)));
+        }
+      }
     }
     length_ = std::max(length_, p->length());
     bases_.push_back(std::move(p));

@@ -26,6 +26,8 @@ constexpr double kHeadingWeight = 1.0;
 constexpr double kForwardCosine = -2.0;
 /// Roll and pitch of a free (not horizontal) object are sampled within ± this (radians).
 constexpr double kFreeObjectTilt = 0.6;
+/// A mannequin's curve other than a Bezier curve is checked for sharp turns at this many + 1 points.
+constexpr int kCurvatureSamples = 16;
 }  // namespace magic
 
 class CompositePath;
@@ -72,11 +74,18 @@ public:
   bool forwardFeasible(const VecX& a, const VecX& b) const;
   /// The composite local path from a to b.
   CompositePath steer(const VecX& a, const VecX& b) const;
-  /// False when every body's local path reversed is the path the other way (no mannequin).
+  /// False when every body's local path reversed is the path the other way (no forward-only steering).
   bool hasForwardOnlyBodies() const;
+  /// Character c's steering method (steering_registry.hpp): the scene's choice, else its character file's,
+  /// else Bezier for mannequins and Reeds–Shepp for robots.
+  const std::string& steeringName(int c) const { return steeringNames_[c]; }
+  const PlanarSteering& steering(int c) const { return *steering_[c]; }
 
 private:
   const Scene& scene_;
+  std::vector<std::string> steeringNames_;
+  std::vector<std::shared_ptr<const PlanarSteering>> steering_;
+  std::vector<char> symmetric_;
   int dim_ = 0;
   VecX lower_, upper_;
   double rotationWeight_ = 0.5;

@@ -41,7 +41,7 @@ GraspLoops::GraspLoops(const Scene& scene) : scene_(scene) {
     l.arm = arm;
     l.frame = g.frame;
     if (ch.kind == CharacterKind::Mannequin) l.human = std::make_unique<HumanArmIK>(ch.model, *arm);
-    else l.robot = std::make_unique<RobotArmIK>(ch.model, *arm);
+    else l.robot = std::make_unique<RobotIK>(ch.model, *arm);
     l.bodies = arm->joints;  // joint k moves body k
     loops_.push_back(std::move(l));
   }

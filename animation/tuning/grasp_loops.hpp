@@ -7,7 +7,7 @@
 
 #include "animation/animation.hpp"
 #include "animation/ik/human_arm_ik.hpp"
-#include "animation/ik/robot_arm_ik.hpp"
+#include "animation/ik/robot_ik.hpp"
 
 namespace porter::animation::tuning {
 
@@ -16,7 +16,7 @@ struct GraspLoop {
   const Arm* arm = nullptr;
   Pose frame = Pose::Identity();  ///< grip frame in the object frame
   std::unique_ptr<HumanArmIK> human;  ///< mannequin arm (7 DOF, swivel angle free)
-  std::unique_ptr<RobotArmIK> robot;  ///< robot arm (6R, discrete branches)
+  std::unique_ptr<RobotIK> robot;     ///< robot arm (analytic 6R with discrete branches, or numerical)
   std::vector<int> bodies;        ///< the arm's bodies (one per arm joint)
 };
 

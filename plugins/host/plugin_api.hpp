@@ -8,11 +8,13 @@
 
 #include "core/character_loader.hpp"
 #include "planner/planner.hpp"
+#include "planner/steering/steering_registry.hpp"
 
 namespace porter::plugins {
 
 /// Bumped whenever PluginHost or a type that crosses the boundary (Planner, Space, Character, ...) changes.
-constexpr int kPluginApiVersion = 1;
+/// 2: steering methods.
+constexpr int kPluginApiVersion = 2;
 
 /// What the host offers a plugin at initialisation. Filled by the loader; a plugin only calls it.
 struct PluginHost {
@@ -21,6 +23,9 @@ struct PluginHost {
   std::function<void(const std::string& name, planner::PlannerFactory factory)> registerPlanner;
   /// Adds a character reader for files ending in `extension` (".urdf").
   std::function<void(const std::string& extension, CharacterLoader loader)> registerCharacterLoader;
+  /// Adds a steering method of the characters' bases that a scene or a character file names by `name` (by
+  /// convention "plugin:method"); its paths are made in the plugin and must stay valid while it is loaded.
+  std::function<void(const std::string& name, planner::SteeringMethod method)> registerSteeringMethod;
 };
 
 }  // namespace porter::plugins

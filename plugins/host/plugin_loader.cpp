@@ -87,6 +87,7 @@ PluginRecord loadPlugin(const std::string& path) {
   // Registrations are kept aside and applied only when init succeeds: a failing plugin leaves no trace.
   std::vector<std::pair<std::string, planner::PlannerFactory>> planners;
   std::vector<std::pair<std::string, CharacterLoader>> loaders;
+  std::vector<std::pair<std::string, planner::SteeringMethod>> steering;
   PluginHost host;
   host.registerPlanner = [&](const std::string& n, planner::PlannerFactory f) {
     planners.emplace_back(n, std::move(f));
@@ -94,11 +95,19 @@ PluginRecord loadPlugin(const std::string& path) {
   host.registerCharacterLoader = [&](const std::string& ext, CharacterLoader l) {
     loaders.emplace_back(ext, std::move(l));
   };
+  host.registerSteeringMethod = [&](const std::string& n, planner::SteeringMethod m) {
+    steering.emplace_back(n, std::move(m));
+  };
   const char* err = init(&host);
   if (err && *err) {
     rec.error = std::string("failed to initialise: ") + err;
     return rec;
   }
+  for (const auto& [n, m] : steering)
+    if (!m.make) {
+      rec.error = "failed to initialise: steering method '" + n + "' has no factory";
+      return rec;
+    }
   for (auto& [n, f] : planners) {
     planner::registerPlanner(n, std::move(f));
     rec.planners.push_back(n);
@@ -106,6 +115,10 @@ PluginRecord loadPlugin(const std::string& path) {
   for (auto& [e, l] : loaders) {
     registerCharacterLoader(e, std::move(l));
     rec.characterLoaders.push_back(e);
+  }
+  for (auto& [n, m] : steering) {
+    planner::registerSteeringMethod(n, std::move(m));
+    rec.steeringMethods.push_back(n);
   }
   rec.loaded = true;
   return rec;

@@ -14,6 +14,7 @@ struct PluginRecord {
   std::string error;     ///< why it was skipped (empty when loaded)
   std::vector<std::string> planners;          ///< planner names it registered
   std::vector<std::string> characterLoaders;  ///< file extensions it registered
+  std::vector<std::string> steeringMethods;   ///< steering method names it registered
 };
 
 /// The plugin directories, in search order (existing or not).

@@ -14,6 +14,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <mutex>
+
 #include "plugins/host/plugin_api.hpp"
 #include "plugins/ompl_planners/ompl_space.hpp"
 
@@ -27,7 +29,81 @@ namespace magic {
 constexpr std::uint64_t kChecksPerQueryIteration = 50;
 /// A goal is reached within this distance of the Space's metric (OMPL's goal threshold).
 constexpr double kGoalThreshold = 1e-9;
+/// PRM and SPARS: roadmap samples added per round before the solving thread looks for a solution.
+constexpr unsigned kRoundSamples = 32;
 }  // namespace magic
+
+/// OMPL seeds every RNG it makes from one process-wide generator, in the order they are made. Each query reseeds
+/// it from the planner's own stream and makes all of its OMPL objects under this lock, so that a query's random
+/// choices depend on Porter's seed only (not on what ran before it, or beside it in another thread).
+std::mutex& omplLock() {
+  static std::mutex m;
+  return m;
+}
+
+void seedOmpl(std::uint32_t seed) {
+  // OMPL reports re-seeding after its first numbers as an error, though it does re-seed: keep that quiet.
+  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+  ompl::msg::setLogLevel(level);
+}
+
+const ob::PlannerTerminationCondition kAlreadyDone([] { return true; });
+
+/// OMPL's PRM grows its roadmap on timers (twice as long growing as expanding) while a second thread looks for a
+/// solution every millisecond: how far it got when it stopped depends on the machine. This one takes the same
+/// steps by counts (2:1) and looks for the solution itself after each round.
+class CountedPRM final : public og::PRM {
+public:
+  using og::PRM::PRM;
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    // PRM's own solve with a condition that already holds adds the start and goal milestones, nothing else.
+    const ob::PlannerStatus first = og::PRM::solve(kAlreadyDone);
+    if (first == ob::PlannerStatus::INVALID_START || first == ob::PlannerStatus::INVALID_GOAL ||
+        first == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+      return first;
+    pdef_->clearSolutionPaths();
+    ob::PathPtr solution;
+    while (!ptc) {
+      const unsigned long target = milestoneCount() + magic::kRoundSamples;
+      growRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || milestoneCount() >= target; }));
+      unsigned bounces = 0;
+      expandRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || ++bounces > magic::kRoundSamples / 2; }));
+      maybeConstructSolution(startM_, goalM_, solution);
+      if (solution) {
+        pdef_->addSolutionPath(solution, false, -1.0, getName());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+      }
+    }
+    return ob::PlannerStatus::TIMEOUT;
+  }
+};
+
+/// SPARS likewise: its spanner grows in the solving thread by counts, the solution looked for after each round.
+class CountedSPARS final : public og::SPARS {
+public:
+  using og::SPARS::SPARS;
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    const ob::PlannerStatus first = og::SPARS::solve(kAlreadyDone);
+    if (first == ob::PlannerStatus::INVALID_START || first == ob::PlannerStatus::INVALID_GOAL ||
+        first == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+      return first;
+    pdef_->clearSolutionPaths();
+    ob::PathPtr solution;
+    while (!ptc && !reachedFailureLimit()) {
+      unsigned samples = 0;
+      constructRoadmap(ob::PlannerTerminationCondition([&] {
+        return ptc() || reachedFailureLimit() || ++samples > magic::kRoundSamples;
+      }));
+      if (haveSolution(startM_, goalM_, solution) || solution) {
+        pdef_->addSolutionPath(solution, false, -1.0, getName());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+      }
+    }
+    return ob::PlannerStatus::TIMEOUT;
+  }
+};
 
 using Allocator = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 
@@ -52,6 +128,8 @@ public:
         return r;
       }
     }
+    std::lock_guard omplOnly(omplLock());
+    seedOmpl(static_cast<std::uint32_t>(rng_.next() >> 32));
     const ob::SpaceInformationPtr si = makeSpaceInformation(space_, rng_, !directed_);
     const auto& adapter = static_cast<const SpaceAdapter&>(*si->getStateSpace());
     ob::ScopedState<> s(si), g(si);
@@ -125,17 +203,16 @@ Allocator allocator() {
 
 void init(PluginHost& host) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress lines would mix with Porter's output
-  ompl::RNG::setSeed(1);  // OMPL's own choices (not the samples) repeat from run to run
   struct Entry {
     const char* kind;
     Allocator alloc;
     bool directed;
   };
   const std::vector<Entry> planners = {
-      {"RRTConnect", allocator<og::RRTConnect>(), true}, {"PRM", allocator<og::PRM>(), false},
+      {"RRTConnect", allocator<og::RRTConnect>(), true}, {"PRM", allocator<CountedPRM>(), false},
       {"LazyPRM", allocator<og::LazyPRM>(), false},      {"LBKPIECE1", allocator<og::LBKPIECE1>(), false},
       {"KPIECE1", allocator<og::KPIECE1>(), true},       {"BiEST", allocator<og::BiEST>(), false},
-      {"SPARS", allocator<og::SPARS>(), false},
+      {"SPARS", allocator<CountedSPARS>(), false},
   };
   for (const Entry& e : planners) {
     host.registerPlanner("ompl:" + std::string(e.kind), [e](planner::Space& s, std::uint64_t seed,

@@ -41,6 +41,17 @@ TEST(CliPlugins, ListsThePluginsAndWhatTheyRegistered) {
 #if PORTER_HAVE_OMPL
   EXPECT_NE(std::find(names.begin(), names.end(), "ompl:SPARS"), names.end());
 #endif
+  EXPECT_EQ(j["steering_methods"], nlohmann::json::array({"bezier", "reeds_shepp", "straight_line"}));
+}
+
+TEST(CliPlugins, ListsAPluginsSteeringMethods) {
+  const PluginPath env(PORTER_TEST_STEERING_DIR);
+  const CliResult r = runPorter("plugins");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("test_steering  loaded"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  steering methods: test:manhattan"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("steering methods: bezier reeds_shepp straight_line test:manhattan"), std::string::npos)
+      << r.out;
 }
 
 TEST(CliPlugins, BrokenPluginsAreReportedAndNeverFatal) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "planner/planner.hpp"
+#include "planner/steering/steering_registry.hpp"
 #include "plugins/host/plugin_loader.hpp"
 
 using namespace porter;
@@ -33,6 +34,8 @@ TEST(PluginLoader, FailingInitIsReportedAndLeavesNoRegistration) {
   EXPECT_FALSE(r.loaded);
   EXPECT_NE(r.error.find("refuses to start"), std::string::npos) << r.error;
   EXPECT_FALSE(hasPlanner("failing:Never"));
+  EXPECT_EQ(planner::findSteeringMethod("failing:steer"), nullptr);
+  EXPECT_TRUE(r.steeringMethods.empty());
 }
 
 TEST(PluginLoader, LibraryWithoutEntryPointsIsNotAPlugin) {
