@@ -120,6 +120,34 @@ TEST_F(OmplPlanners, SameSeedSamePath) {
   }
 }
 
+TEST_F(OmplPlanners, EveryOneGivesTheSamePathForTheSameSeed) {
+  // Seed 7, then 8, then 7 again in the same process: OMPL's process-wide seed generator and PRM's and SPARS's
+  // timed, threaded roadmap growth must leave no trace between queries.
+  auto run = [](const std::string& name, std::uint64_t seed, std::uint64_t* checks) {
+    WallWorld w;
+    PlannerOptions o;
+    o.rrtStep = 0.1;
+    auto p = makePlanner(name, w, seed, o);
+    const QueryResult r = p->query(kStart, kGoal);
+    *checks = w.checks;
+    return r;
+  };
+  for (const std::string name : kNames) {
+    std::uint64_t c1 = 0, c2 = 0, c3 = 0;
+    const QueryResult a = run(name, 7, &c1);
+    const QueryResult other = run(name, 8, &c2);
+    const QueryResult b = run(name, 7, &c3);
+    ASSERT_TRUE(a.success) << name << ": " << a.reason;
+    ASSERT_TRUE(b.success) << name << ": " << b.reason;
+    EXPECT_EQ(c1, c3) << name << ": not the same collision checks";
+    ASSERT_EQ(a.waypoints.size(), b.waypoints.size()) << name;
+    for (std::size_t i = 0; i < a.waypoints.size(); ++i)
+      EXPECT_EQ(a.waypoints[i], b.waypoints[i]) << name << " waypoint " << i;
+    // Another seed is another run (else the seed would not reach the planner).
+    EXPECT_TRUE(!other.success || other.waypoints != a.waypoints || c2 != c1) << name;
+  }
+}
+
 TEST_F(OmplPlanners, PlansAShippedSceneThroughTheReducedSpace) {
   Scene scene = loadScene(std::string(PORTER_DATA_DIR) + "/scenes/office.json");
   PathPlanningOptions o;
