@@ -3,7 +3,8 @@
 #include <osg/BlendFunc>
 #include <osg/Geode>
 #include <osg/ShapeDrawable>
-#include <osgManipulator/Command>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
 
 #include <algorithm>
 #include <cmath>
@@ -21,31 +22,13 @@ constexpr double kArrowShare = 0.45;
 // Drawn above everything else, so that a dragger inside a body can still be seen and grabbed.
 constexpr int kOnTopBin = 100;
 
-class Callback : public osgManipulator::DraggerCallback {
-public:
-  Callback(PlacementDraggers& owner, bool rotating) : owner_(owner), rotating_(rotating) {}
-  bool receive(const osgManipulator::MotionCommand& command) override {
-    switch (command.getStage()) {
-      case osgManipulator::MotionCommand::START: owner_.dragStarted(); break;
-      case osgManipulator::MotionCommand::MOVE: owner_.dragMoved(rotating_); break;
-      case osgManipulator::MotionCommand::FINISH: owner_.dragFinished(); break;
-      default: break;
-    }
-    return true;
-  }
-
-private:
-  PlacementDraggers& owner_;
-  bool rotating_;
-};
-
 void drawOnTop(osg::Node* n) {
   osg::StateSet* ss = n->getOrCreateStateSet();
   ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
   ss->setRenderBinDetails(kOnTopBin, "RenderBin");
 }
 
-double yawOfRows(const osg::Matrixd& m) { return std::atan2(m(0, 1), m(0, 0)); }  // image of X, row vectors
+bool onPath(const osg::NodePath& path, const osg::Node* n) { return std::find(path.begin(), path.end(), n) != path.end(); }
 
 }  // namespace
 
@@ -68,11 +51,9 @@ PlacementDraggers::PlacementDraggers(SceneDocument& doc)
   translate_->addChild(grip);
   for (osgManipulator::Dragger* d : {static_cast<osgManipulator::Dragger*>(translate_.get()),
                                      static_cast<osgManipulator::Dragger*>(rotate_.get())}) {
-    d->setHandleEvents(true);  // the dragger marks its events handled; the camera ignores those
+    d->setHandleEvents(false);  // press(), move() and release() drive the drag
     drawOnTop(d);
   }
-  translate_->addDraggerCallback(new Callback(*this, false));
-  rotate_->addDraggerCallback(new Callback(*this, true));
   translateFrame_->addChild(translate_);
   rotateFrame_->addChild(rotate_);
 }
@@ -90,7 +71,7 @@ porter::Vec3 PlacementDraggers::planar(const porter::SceneConfig& c, double* z) 
 
 void PlacementDraggers::attach(const ScenePart& part) {
   root_->removeChildren(0, root_->getNumChildren());
-  dragging_ = false;
+  handle_ = Handle::None;
   const bool movable = part.kind == ScenePart::Kind::Object ||
                        (part.kind == ScenePart::Kind::Character && part.index >= 0 &&
                         part.index < static_cast<int>(doc_.scene().characters.size()));
@@ -102,46 +83,83 @@ void PlacementDraggers::attach(const ScenePart& part) {
 }
 
 void PlacementDraggers::follow() {
-  if (dragging_ || part_.kind == ScenePart::Kind::None) return;
+  if (part_.kind == ScenePart::Kind::None) return;
   double z = 0;
   const porter::Vec3 p = planar(doc_.current(), &z);
-  double ring = kCharacterRing;
+  ring_ = kCharacterRing;
   if (part_.kind == ScenePart::Kind::Object && doc_.scene().object.mesh) {
     const auto [lo, hi] = doc_.scene().object.mesh->bounds();
-    ring = 0.5 * (hi - lo).head<2>().norm() + kObjectRingMargin;
+    ring_ = 0.5 * (hi - lo).head<2>().norm() + kObjectRingMargin;
   }
   const osg::Matrixd at = osg::Matrixd::rotate(p.z(), osg::Vec3d(0, 0, 1)) * osg::Matrixd::translate(p.x(), p.y(), z);
   // The default arrows span [-0.5, 0.5].
-  const double arrows = 2 * ring * kArrowShare;
+  const double arrows = 2 * ring_ * kArrowShare;
   translateFrame_->setMatrix(osg::Matrixd::scale(arrows, arrows, arrows) * at);
-  rotateFrame_->setMatrix(osg::Matrixd::scale(ring, ring, 0.05 * ring) * at);
-  translate_->setMatrix(osg::Matrixd::identity());
-  rotate_->setMatrix(osg::Matrixd::identity());
+  rotateFrame_->setMatrix(osg::Matrixd::scale(ring_, ring_, 0.05 * ring_) * at);
 }
 
 porter::Vec3 PlacementDraggers::centre() const {
-  const osg::Vec3d t = (translate_->getMatrix() * translateFrame_->getMatrix()).getTrans();
+  const osg::Vec3d t = translateFrame_->getMatrix().getTrans();
   return {t.x(), t.y(), t.z()};
 }
 
-void PlacementDraggers::dragStarted() {
-  dragging_ = true;
-  startConfig_ = doc_.current();
-  doc_.endMerge();  // the drag is a step of its own
+std::optional<osg::Vec3d> PlacementDraggers::onPlane(const ViewRay& ray) const {
+  const osg::Vec3d d = ray.to - ray.from;
+  const double z = centre().z();
+  if (std::abs(d.z()) < 1e-9) return std::nullopt;
+  const double t = (z - ray.from.z()) / d.z();
+  if (t < 0) return std::nullopt;
+  return ray.from + d * t;
 }
 
-void PlacementDraggers::dragMoved(bool rotating) {
-  if (!dragging_ || part_.kind == ScenePart::Kind::None) return;
-  porter::SceneConfig c = startConfig_;
-  const porter::Vec3 start = planar(startConfig_);
-  porter::Vec3 p = start;
-  if (rotating) {
-    p.z() = porter::wrapAngle(start.z() + yawOfRows(rotate_->getMatrix()));
-  } else {
-    const porter::Vec3 w = centre();
-    p.x() = w.x();
-    p.y() = w.y();
+PlacementDraggers::Handle PlacementDraggers::pick(const ViewRay& ray) const {
+  if (part_.kind == ScenePart::Kind::None) return Handle::None;
+  // The geometry first: the nearest dragger part the ray passes through.
+  osg::ref_ptr<osgUtil::LineSegmentIntersector> hits = new osgUtil::LineSegmentIntersector(ray.from, ray.to);
+  osgUtil::IntersectionVisitor visitor(hits.get());
+  root_->accept(visitor);
+  for (const osgUtil::LineSegmentIntersector::Intersection& h : hits->getIntersections()) {
+    if (onPath(h.nodePath, translate_.get())) return Handle::Translate;
+    if (onPath(h.nodePath, rotate_.get())) return Handle::Rotate;
   }
+  // Then the drawn shapes in the plane, forgiving the thin arrows and ring.
+  const std::optional<osg::Vec3d> q = onPlane(ray);
+  if (!q) return Handle::None;
+  const porter::Vec3 c = centre();
+  const double r = std::hypot(q->x() - c.x(), q->y() - c.y());
+  if (r <= ring_ * kArrowShare) return Handle::Translate;
+  if (std::abs(r - ring_) <= magic::kRingPickTolerance * ring_) return Handle::Rotate;
+  return Handle::None;
+}
+
+bool PlacementDraggers::press(const ViewRay& ray) {
+  const Handle h = pick(ray);
+  const std::optional<osg::Vec3d> q = onPlane(ray);
+  if (h == Handle::None || !q) return false;
+  handle_ = h;
+  pressPoint_ = *q;
+  startConfig_ = doc_.current();
+  doc_.endMerge();  // the drag is a step of its own
+  return true;
+}
+
+void PlacementDraggers::move(const ViewRay& ray) {
+  if (handle_ == Handle::None || part_.kind == ScenePart::Kind::None) return;
+  const std::optional<osg::Vec3d> q = onPlane(ray);
+  if (!q) return;
+  double z = 0;
+  const porter::Vec3 start = planar(startConfig_, &z);
+  porter::Vec3 p = start;
+  if (handle_ == Handle::Rotate) {
+    // The angle the pointer swept about the body's vertical axis.
+    const double a0 = std::atan2(pressPoint_.y() - start.y(), pressPoint_.x() - start.x());
+    const double a1 = std::atan2(q->y() - start.y(), q->x() - start.x());
+    p.z() = porter::wrapAngle(start.z() + a1 - a0);
+  } else {
+    p.x() += q->x() - pressPoint_.x();
+    p.y() += q->y() - pressPoint_.y();
+  }
+  porter::SceneConfig c = startConfig_;
   if (part_.kind == ScenePart::Kind::Character) {
     c.bases[part_.index] = p;
   } else {
@@ -149,11 +167,14 @@ void PlacementDraggers::dragMoved(bool rotating) {
     c.object.position.y() = p.y();
     c.object.yaw = p.z();
   }
-  doc_.setCurrent(c, rotating ? QObject::tr("Turn with the dragger") : QObject::tr("Move with the dragger"), true);
+  doc_.setCurrent(c, handle_ == Handle::Rotate ? QObject::tr("Turn with the dragger") : QObject::tr("Move with the dragger"),
+                  true);
 }
 
-void PlacementDraggers::dragFinished() {
-  dragging_ = false;
+void PlacementDraggers::release(const ViewRay& ray) {
+  if (handle_ == Handle::None) return;
+  move(ray);
+  handle_ = Handle::None;
   doc_.endMerge();
   follow();
 }

@@ -193,10 +193,11 @@ void Inspector::updateState() { panel_->setState(done_, worker_->running(), scen
 
 bool Inspector::run(Stage stage) {
   if (!scene_ || worker_->running()) return false;
-  if (stage != Stage::Learn && (!pipeline_ || done_ < static_cast<int>(stage) - 1)) return false;
+  const bool fresh = stage == Stage::Learn || (stage == Stage::All && (!pipeline_ || done_ < 0));
+  if (!fresh && stage != Stage::All && (!pipeline_ || done_ < static_cast<int>(stage) - 1)) return false;
   running_ = stage;
-  StageWorker::Job job;
-  if (stage == Stage::Learn) {
+  freshRoadmap_ = fresh;
+  if (fresh) {
     // A fresh pipeline with the panel's options; the old results go.
     if (roadmap_) overlay_->removeChild(roadmap_->node());
     roadmap_.reset();
@@ -216,49 +217,56 @@ bool Inspector::run(Stage stage) {
     snapshotVersion_ = drawnVersion_ = 0;
     nodes_ = 0;
     checks_ = 0;
-    an::Pipeline* p = pipeline_.get();
-    job = [this, p](const pl::StopFn& stop, const std::function<void(double)>& report, QString& message) {
-      auto last = std::chrono::steady_clock::now();
-      p->learn(stop, [&](double f) {
-        report(f);
-        const pl::Roadmap& r = p->planning().roadmap();
-        nodes_ = r.numNodes();
-        checks_ = p->planning().collisionChecks();
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last < std::chrono::milliseconds(magic::kSnapshotMs)) return;
-        last = now;
-        std::lock_guard<std::mutex> lock(snapshotMutex_);
-        snapshot_ = std::make_unique<pl::Roadmap>(r);
-        ++snapshotVersion_;
-      });
-      if (stop()) message = tr("cancelled with %1 nodes").arg(p->planning().roadmap().numNodes());
-      return !stop();
-    };
-  } else {
-    an::Pipeline* p = pipeline_.get();
-    const bool needLibrary = stage == Stage::Animate && !library_;
-    job = [this, p, stage, needLibrary](const pl::StopFn& stop, const std::function<void(double)>&, QString& message) {
-      bool ok = false;
-      if (stage == Stage::Plan) ok = p->plan(stop);
-      else if (stage == Stage::Animate) {
-        ok = p->animate();
-        if (needLibrary) {
-          // The velocity space as the controller builds it from the built-in library (§3.2.2).
-          const porter::Scene& s = p->scene();
-          for (const porter::CharacterInstance& ci : s.characters) {
-            if (ci.character->kind != porter::CharacterKind::Mannequin) continue;
-            const an::LocomotionController controller(*ci.character, an::loadLibrary(p->options().motions));
-            library_ = std::make_unique<an::VelocitySpace>(controller.space());
-            for (const an::LocomotionClip& c : controller.clips()) clipNames_.push_back(QString::fromStdString(c.name));
-            break;
-          }
-        }
-      } else ok = p->tune();
-      if (!ok) message = QString::fromStdString(p->reason());
-      return ok;
-    };
   }
-  panel_->progressBar()->setRange(0, stage == Stage::Learn ? 1000 : 0);  // busy indicator for the others
+  an::Pipeline* p = pipeline_.get();
+  // Progress that also copies the roadmap being learned for poll() to draw.
+  const auto learning = [this, p](const std::function<void(double)>& report) {
+    return [this, p, report, last = std::chrono::steady_clock::time_point{}](double f) mutable {
+      report(f);
+      if (p->stage() != an::PipelineStage::None) return;  // learned: run() goes on planning
+      const pl::Roadmap& r = p->planning().roadmap();
+      nodes_ = r.numNodes();
+      checks_ = p->planning().collisionChecks();
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::milliseconds(magic::kSnapshotMs)) return;
+      last = now;
+      std::lock_guard<std::mutex> lock(snapshotMutex_);
+      snapshot_ = std::make_unique<pl::Roadmap>(r);
+      ++snapshotVersion_;
+    };
+  };
+  const bool needLibrary = (stage == Stage::Animate || stage == Stage::All) && !library_;
+  StageWorker::Job job = [this, p, stage, learning, needLibrary](const pl::StopFn& stop,
+                                                                const std::function<void(double)>& report,
+                                                                QString& message) {
+    bool ok = false;
+    switch (stage) {
+      case Stage::Learn:
+        p->learn(stop, learning(report));
+        if (stop()) message = tr("cancelled with %1 nodes").arg(p->planning().roadmap().numNodes());
+        return !stop();
+      case Stage::Plan: ok = p->plan(stop); break;
+      case Stage::Animate: ok = p->animate(stop); break;
+      case Stage::Tune: ok = p->tune(stop); break;
+      case Stage::All: ok = p->run(stop, learning(report)); break;
+    }
+    if (needLibrary && p->stage() >= an::PipelineStage::Animated) {
+      // The velocity space as the controller builds it from the built-in library (§3.2.2).
+      const porter::Scene& s = p->scene();
+      for (const porter::CharacterInstance& ci : s.characters) {
+        if (ci.character->kind != porter::CharacterKind::Mannequin) continue;
+        const an::LocomotionController controller(*ci.character, an::loadLibrary(p->options().motions));
+        library_ = std::make_unique<an::VelocitySpace>(controller.space());
+        for (const an::LocomotionClip& c : controller.clips()) clipNames_.push_back(QString::fromStdString(c.name));
+        break;
+      }
+    }
+    if (!ok && p->reason() != "cancelled") message = QString::fromStdString(p->reason());
+    return ok;
+  };
+  // A busy indicator for the stages that do not report progress.
+  panel_->progressBar()->setRange(0, stage == Stage::Learn || stage == Stage::All ? 1000 : 0);
+  panel_->progressBar()->setValue(0);
   worker_->start(QString::fromLatin1(stageName(stage)), std::move(job));
   poll_->start();
   updateState();
@@ -269,7 +277,7 @@ bool Inspector::run(Stage stage) {
 void Inspector::waitIdle() { worker_->wait(); }
 
 void Inspector::poll() {
-  if (running_ != Stage::Learn || !roadmap_) return;
+  if ((running_ != Stage::Learn && running_ != Stage::All) || !roadmap_) return;
   std::unique_ptr<pl::Roadmap> copy;
   {
     std::lock_guard<std::mutex> lock(snapshotMutex_);
@@ -293,19 +301,40 @@ void Inspector::finished(const QString& name, bool ok, bool cancelled, const QSt
   panel_->progressBar()->setRange(0, 1000);
   panel_->progressBar()->setValue(ok ? 1000 : 0);
   const Stage stage = running_;
+  const auto stageTime = [](const an::PipelineTimes& t, Stage s) {
+    switch (s) {
+      case Stage::Learn: return t.learn;
+      case Stage::Plan: return t.path + t.trajectory;
+      case Stage::Animate: return t.locomotion + t.manipulation;
+      case Stage::Tune: return t.residual;
+      case Stage::All: return t.total;
+    }
+    return 0.0;
+  };
   if (pipeline_) {
     done_ = stageIndex(pipeline_->stage());
-    if (stage == Stage::Tune) {
+    if (stage == Stage::Tune && !cancelled) {
       tuneRan_ = true;  // residual reports exist even when a block stayed
       done_ = std::max(done_, static_cast<int>(Stage::Animate));
     }
-    if (cancelled && stage == Stage::Learn) done_ = -1;  // a cancelled roadmap is not learned
+    // A roadmap whose learning was cancelled is not learned.
+    if (cancelled && freshRoadmap_ && pipeline_->attempts().empty()) done_ = -1;
     const an::PipelineTimes& t = pipeline_->times();
-    const double time = stage == Stage::Learn ? t.learn
-                        : stage == Stage::Plan ? t.path + t.trajectory
-                        : stage == Stage::Animate ? t.locomotion + t.manipulation
-                                                   : t.residual;
-    panel_->setStageTime(stage, ok ? (time > 0 ? time : seconds) : seconds, ok);
+    if (stage == Stage::All) {
+      // Tuning ran on the last attempt unless it ended before (no path, cancelled).
+      const std::vector<std::string>& attempts = pipeline_->attempts();
+      tuneRan_ = pipeline_->stage() == an::PipelineStage::Tuned ||
+                 (!attempts.empty() && attempts.back().rfind("tuning failed", 0) == 0);
+      for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune})
+        if (done_ >= static_cast<int>(s) || (s == Stage::Tune && tuneRan_))
+          panel_->setStageTime(s, stageTime(t, s), s != Stage::Tune || done_ >= static_cast<int>(Stage::Tune));
+      for (std::size_t i = 0; i < attempts.size(); ++i)
+        log_->info(tr("Attempt %1: %2").arg(i + 1).arg(QString::fromStdString(attempts[i])));
+      if (pipeline_->retries() > 0) log_->info(tr("%1 roadmap edges removed and planned again").arg(pipeline_->retries()));
+    }
+    const double time = stageTime(t, stage);
+    if (cancelled) panel_->setStageCancelled(stage);
+    else panel_->setStageTime(stage, ok ? (time > 0 ? time : seconds) : seconds, ok);
     const pl::Roadmap& r = pipeline_->planning().roadmap();
     panel_->setCounters(r.numNodes(), r.count(pl::NodeKind::Guard), r.count(pl::NodeKind::Connector), r.numEdges(),
                         pipeline_->planning().collisionChecks());
@@ -313,7 +342,7 @@ void Inspector::finished(const QString& name, bool ok, bool cancelled, const QSt
   if (ok) log_->info(tr("%1 done in %2 s").arg(name).arg(seconds, 0, 'f', 2));
   else if (cancelled) log_->warning(tr("%1 cancelled%2").arg(name, message.isEmpty() ? QString() : ": " + message));
   else log_->error(tr("%1 failed: %2").arg(name, message));
-  if (pipeline_ && stage == Stage::Tune) {
+  if (pipeline_ && (stage == Stage::Tune || stage == Stage::All) && tuneRan_ && !cancelled) {
     const an::ResidualReport& b = pipeline_->residualBefore();
     const an::ResidualReport& a = pipeline_->residualAfter();
     log_->info(tr("Residual collisions: %1 frames before tuning, %2 after (%3 blocks tuned, %4 failed)")

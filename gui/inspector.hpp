@@ -132,6 +132,7 @@ private:
   std::unique_ptr<porter::animation::VelocitySpace> library_;  // built by the first Animate
   std::vector<QString> clipNames_;
   Stage running_ = Stage::Learn;
+  bool freshRoadmap_ = false;  ///< the running job learns a new roadmap
 
   // Written by the learning thread, read by poll().
   std::mutex snapshotMutex_;

@@ -100,6 +100,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   // The view holds the drawing's nodes; the document's commands refer to the document.
   autosave_->watch(nullptr);
+  view_->setPointerHandler(nullptr);
   if (doc_) undoGroup_->removeStack(doc_->undoStack());
 }
 
@@ -312,6 +313,7 @@ bool MainWindow::newScene() {
   if (doc_) undoGroup_->removeStack(doc_->undoStack());
   drawing_.reset();
   checker_.reset();
+  view_->setPointerHandler(nullptr);
   draggers_.reset();
   doc_.reset();
   root_ = nullptr;
@@ -339,9 +341,11 @@ void MainWindow::setDocument(std::unique_ptr<porter::Scene> scene, const QString
   if (doc_) undoGroup_->removeStack(doc_->undoStack());
   drawing_.reset();
   checker_.reset();
+  view_->setPointerHandler(nullptr);
   draggers_.reset();
   doc_ = std::move(doc);
   draggers_ = std::make_unique<PlacementDraggers>(*doc_);
+  view_->setPointerHandler(draggers_.get());
   checker_ = std::move(checker);
   drawing_ = std::move(drawing);
   undoGroup_->addStack(doc_->undoStack());

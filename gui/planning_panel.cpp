@@ -25,6 +25,7 @@ const char* stageName(Stage s) {
     case Stage::Plan: return "Plan";
     case Stage::Animate: return "Animate";
     case Stage::Tune: return "Tune";
+    case Stage::All: return "Run all";
   }
   return "";
 }
@@ -79,6 +80,8 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   plan_ = makeButton(tr("Plan"), "stagePlan");
   animate_ = makeButton(tr("Animate"), "stageAnimate");
   tune_ = makeButton(tr("Tune"), "stageTune");
+  all_ = makeButton(tr("Run all"), "runAll");
+  all_->setToolTip(tr("Every stage, removing the roadmap edge where tuning fails and planning again (Algorithm 3)"));
   progress_ = new QProgressBar;
   progress_->setObjectName("progress");
   progress_->setRange(0, 1000);
@@ -97,6 +100,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   planTime_ = timeLabel("timePlan");
   animateTime_ = timeLabel("timeAnimate");
   tuneTime_ = timeLabel("timeTune");
+  allTime_ = timeLabel("timeAll");
 
   auto* stages = new QGroupBox(tr("Stages"));
   auto* grid = new QGridLayout(stages);
@@ -113,6 +117,8 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   grid->addWidget(new QLabel(QStringLiteral("→")), 4, 2);
   grid->addWidget(tune_, 5, 0);
   grid->addWidget(tuneTime_, 5, 1);
+  grid->addWidget(all_, 6, 0);
+  grid->addWidget(allTime_, 6, 1);
 
   auto check = [](const QString& text, const char* name, bool on) {
     auto* c = new QCheckBox(text);
@@ -141,6 +147,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   connect(plan_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::Plan); });
   connect(animate_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::Animate); });
   connect(tune_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::Tune); });
+  connect(all_, &QPushButton::clicked, this, [this] { emit runRequested(Stage::All); });
   connect(cancel_, &QPushButton::clicked, this, &PlanningPanel::cancelRequested);
   setState(-1, false, false);
 }
@@ -173,6 +180,7 @@ QPushButton* PlanningPanel::button(Stage s) const {
     case Stage::Plan: return plan_;
     case Stage::Animate: return animate_;
     case Stage::Tune: return tune_;
+    case Stage::All: return all_;
   }
   return nullptr;
 }
@@ -183,6 +191,7 @@ QLabel* PlanningPanel::timeLabel(Stage s) const {
     case Stage::Plan: return planTime_;
     case Stage::Animate: return animateTime_;
     case Stage::Tune: return tuneTime_;
+    case Stage::All: return allTime_;
   }
   return nullptr;
 }
@@ -194,6 +203,7 @@ void PlanningPanel::setState(int done, bool busy, bool scene) {
   plan_->setEnabled(idle && done >= static_cast<int>(Stage::Learn));
   animate_->setEnabled(idle && done >= static_cast<int>(Stage::Plan));
   tune_->setEnabled(idle && done >= static_cast<int>(Stage::Animate));
+  all_->setEnabled(idle);
   cancel_->setEnabled(busy);
   for (QWidget* w : std::initializer_list<QWidget*>{planner_, seed_, maxFailures_, maxNodes_, connectDistance_, shortcuts_})
     w->setEnabled(!busy);
@@ -214,8 +224,14 @@ void PlanningPanel::setStageTime(Stage s, double seconds, bool ok) {
   l->setStyleSheet(ok ? QString() : QStringLiteral("color: #c01010"));
 }
 
+void PlanningPanel::setStageCancelled(Stage s) {
+  QLabel* l = timeLabel(s);
+  l->setText(tr("cancelled"));
+  l->setStyleSheet(QStringLiteral("color: #a06000"));
+}
+
 void PlanningPanel::clearTimes() {
-  for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune}) {
+  for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune, Stage::All}) {
     timeLabel(s)->setText(QStringLiteral("–"));
     timeLabel(s)->setStyleSheet(QString());
   }

@@ -1,7 +1,7 @@
 #pragma once
 // The Planning dock: planner, its parameters and seed; Build roadmap with progress, counters and Cancel; the
 // stage stepper Plan → Animate → Tune (each enabled once the one before is done, showing its time, rerunnable);
-// what the 3D view shows of stage I.
+// Run all (Algorithm 3: every stage, replanning after tuning failures); what the 3D view shows of stage I.
 #include <QWidget>
 
 #include "planner/path_planning.hpp"
@@ -16,7 +16,8 @@ class QSpinBox;
 
 namespace porter::gui {
 
-enum class Stage { Learn, Plan, Animate, Tune };
+/// All: Pipeline::run, learning first when there is no roadmap.
+enum class Stage { Learn, Plan, Animate, Tune, All };
 
 class PlanningPanel : public QWidget {
   Q_OBJECT
@@ -45,6 +46,8 @@ public:
   void setState(int done, bool busy, bool scene);
   void setCounters(int nodes, int guards, int connectors, int edges, quint64 checks);
   void setStageTime(Stage s, double seconds, bool ok);
+  /// Marks a stage whose run was cancelled (its earlier results, if any, stay).
+  void setStageCancelled(Stage s);
   void clearTimes();
 
 signals:
@@ -55,10 +58,10 @@ private:
   QComboBox* planner_;
   QSpinBox *seed_, *maxFailures_, *maxNodes_, *shortcuts_;
   QDoubleSpinBox* connectDistance_;
-  QPushButton *learn_, *plan_, *animate_, *tune_, *cancel_, *closeUp_;
+  QPushButton *learn_, *plan_, *animate_, *tune_, *all_, *cancel_, *closeUp_;
   QProgressBar* progress_;
   QLabel* counters_;
-  QLabel *learnTime_, *planTime_, *animateTime_, *tuneTime_;
+  QLabel *learnTime_, *planTime_, *animateTime_, *tuneTime_, *allTime_;
   QCheckBox *showRoadmap_, *showPaths_, *showModel_, *showUntuned_;
 };
 

@@ -190,6 +190,33 @@ osg::Matrixd SceneView::viewMatrix() const { return manipulator_->getInverseMatr
 
 QImage SceneView::grabImage() { return grabFramebuffer().convertToFormat(QImage::Format_RGB32); }
 
+namespace {
+// World to logical widget pixels with y down, for `view` and `projection` over a w x h widget.
+osg::Matrixd worldToWidget(const osg::Matrixd& view, const osg::Matrixd& projection, double w, double h) {
+  return view * projection * osg::Matrixd::translate(1, -1, 0) * osg::Matrixd::scale(0.5 * w, -0.5 * h, 0.5);
+}
+}  // namespace
+
+ViewRay SceneView::rayAt(const QPointF& pos) const {
+  const osg::Matrixd inverse = osg::Matrixd::inverse(
+      worldToWidget(viewMatrix(), viewer_->getCamera()->getProjectionMatrix(), std::max(width(), 1), std::max(height(), 1)));
+  // Normalized depth -1 (near plane) and 1 (far plane), halved by worldToWidget.
+  return {osg::Vec3d(pos.x(), pos.y(), -0.5) * inverse, osg::Vec3d(pos.x(), pos.y(), 0.5) * inverse};
+}
+
+QPointF SceneView::toWidget(const osg::Vec3d& world) const {
+  const osg::Vec3d eye = world * viewMatrix();
+  if (eye.z() >= 0) return {-1e6, -1e6};  // behind the camera, which looks down -Z
+  const osg::Vec3d p = world * worldToWidget(viewMatrix(), viewer_->getCamera()->getProjectionMatrix(),
+                                             std::max(width(), 1), std::max(height(), 1));
+  return {p.x(), p.y()};
+}
+
+void SceneView::setPointerHandler(PointerHandler* handler) {
+  pointer_ = handler;
+  grabbed_ = false;
+}
+
 void SceneView::updateProjection(int w, int h) {
   viewer_->getCamera()->setViewport(0, 0, w, h);
   viewer_->getCamera()->setProjectionMatrixAsPerspective(kFovyDeg, double(w) / h, kNear, kFar);
@@ -217,6 +244,11 @@ void SceneView::paintGL() {
 }
 
 void SceneView::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton && pointer_ && !grabbed_ && pointer_->press(rayAt(e->position()))) {
+    grabbed_ = true;  // the camera does not see this drag
+    update();
+    return;
+  }
   const qreal dpr = devicePixelRatioF();
   events()->getCurrentEventState()->setModKeyMask(osgModKeys(e->modifiers()));
   events()->mouseButtonPress(e->position().x() * dpr, e->position().y() * dpr, osgButton(e->button()));
@@ -224,6 +256,12 @@ void SceneView::mousePressEvent(QMouseEvent* e) {
 }
 
 void SceneView::mouseReleaseEvent(QMouseEvent* e) {
+  if (grabbed_ && e->button() == Qt::LeftButton) {
+    grabbed_ = false;
+    if (pointer_) pointer_->release(rayAt(e->position()));
+    update();
+    return;
+  }
   const qreal dpr = devicePixelRatioF();
   events()->getCurrentEventState()->setModKeyMask(osgModKeys(e->modifiers()));
   events()->mouseButtonRelease(e->position().x() * dpr, e->position().y() * dpr, osgButton(e->button()));
@@ -238,6 +276,11 @@ void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {
 }
 
 void SceneView::mouseMoveEvent(QMouseEvent* e) {
+  if (grabbed_) {
+    if (pointer_) pointer_->move(rayAt(e->position()));
+    update();
+    return;
+  }
   const qreal dpr = devicePixelRatioF();
   events()->getCurrentEventState()->setModKeyMask(osgModKeys(e->modifiers()));
   events()->mouseMotion(e->position().x() * dpr, e->position().y() * dpr);

@@ -17,6 +17,21 @@
 
 namespace porter::gui {
 
+/// A line through the scene under a point of the view, from the near plane to the far plane (world, metres).
+struct ViewRay {
+  osg::Vec3d from, to;
+};
+
+/// Takes the left button before the camera does (draggers): a press it accepts grabs the pointer until release.
+class PointerHandler {
+public:
+  virtual ~PointerHandler() = default;
+  /// True when the press hits something of the handler's; then move() and release() follow.
+  virtual bool press(const ViewRay& ray) = 0;
+  virtual void move(const ViewRay& ray) = 0;
+  virtual void release(const ViewRay& ray) = 0;
+};
+
 class SceneView : public QOpenGLWidget {
   Q_OBJECT
 public:
@@ -46,6 +61,13 @@ public:
   /// Renders a frame now and returns it, in device pixels of the widget (RGB, no alpha).
   QImage grabImage();
 
+  /// The ray under `pos` (widget coordinates, logical pixels) for the camera the next frame is drawn with.
+  ViewRay rayAt(const QPointF& pos) const;
+  /// Where `world` appears in the widget (logical pixels); behind the camera: a point off the widget.
+  QPointF toWidget(const osg::Vec3d& world) const;
+  /// The handler that sees left-button presses first (null: the camera has them all). Not owned.
+  void setPointerHandler(PointerHandler* handler);
+
   /// The clear colour.
   static QColor backgroundColour();
 
@@ -74,6 +96,8 @@ private:
   osg::ref_ptr<osg::Group> root_;         ///< decorations + scene
   osg::ref_ptr<osg::Group> decorations_;  ///< grid and axes
   osg::ref_ptr<osg::Group> content_;      ///< holds what setSceneRoot gave, as its only child
+  PointerHandler* pointer_ = nullptr;
+  bool grabbed_ = false;  ///< the pointer handler holds the left button
 };
 
 }  // namespace porter::gui

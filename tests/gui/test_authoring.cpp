@@ -15,11 +15,14 @@
 #include <QTextBlock>
 #include <QTimer>
 
+#include <cmath>
 #include <memory>
 
+#include "core/math.hpp"
 #include "core/scene.hpp"
 #include "core/scene_json.hpp"
 #include "gui/autosave.hpp"
+#include "gui/draggers.hpp"
 #include "gui/edit_overlay.hpp"
 #include "gui/log_panel.hpp"
 #include "gui/main_window.hpp"
@@ -226,6 +229,72 @@ private slots:
     action(window_.get(), "actionUndo")->trigger();
     QVERIFY(!window_->feedback().objectColliding);
     QVERIFY(!hasCollisionTint(window_->drawing()->objectNode()));
+  }
+
+  // The draggers as a person uses them: press on a handle in the 3D view, drag, let go.
+  void draggingAHandleMovesTurnsAndUndoes() {
+    window_->sceneView()->setDecorationsVisible(false);
+    window_->showStandardView(StandardView::Top);
+    SceneView* view = window_->sceneView();
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Character, 0}));
+    PlacementDraggers* d = window_->draggers();
+    QVERIFY(d);
+    const porter::Vec3 before = doc()->current().bases[0];
+    QVERIFY(window_->feedback().charactersColliding.at(0));  // under the crate
+    const porter::Vec3 c = d->centre();
+    const QPoint grip = view->toWidget(osg::Vec3d(c.x(), c.y(), c.z())).toPoint();
+    QVERIFY(view->rect().contains(grip));
+    // Out from under the crate: the pointer ends where the world point 1.3 m to the side appears.
+    const QPoint target = view->toWidget(osg::Vec3d(c.x(), c.y() - 1.3, c.z())).toPoint();
+    QVERIFY((target - grip).manhattanLength() > 20);
+    QTest::mousePress(view, Qt::LeftButton, {}, grip);
+    QVERIFY(d->dragging());
+    QTest::mouseMove(view, (grip + target) / 2);
+    QVERIFY(doc()->current().bases[0] != before);  // the body moves while the button is held
+    QTest::mouseMove(view, target);
+    QVERIFY(!window_->feedback().charactersColliding.at(0));  // live feedback during the drag
+    QVERIFY(!hasCollisionTint(window_->drawing()->characterNode(0)));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, target);
+    QVERIFY(!d->dragging());
+    const porter::Vec3 moved = doc()->current().bases[0];
+    QVERIFY2(std::abs(moved.x() - before.x()) < 0.03 && std::abs(moved.y() - (before.y() - 1.3)) < 0.03,
+             qPrintable(QString("moved to (%1, %2)").arg(moved.x()).arg(moved.y())));
+    QCOMPARE(moved.z(), before.z());  // a translation does not turn
+    QVERIFY(std::abs(d->centre().y() - moved.y()) < 1e-9);  // the draggers came along
+
+    // The ring of the object turns it about the vertical: a quarter turn of the pointer about its centre.
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Object, -1}));
+    const double yaw = doc()->current().object.yaw;
+    const porter::Vec3 o = d->centre();
+    const double r = d->ringRadius();
+    const QPoint ring = view->toWidget(osg::Vec3d(o.x() + r, o.y(), o.z())).toPoint();
+    const QPoint quarter = view->toWidget(osg::Vec3d(o.x(), o.y() + r, o.z())).toPoint();
+    QTest::mousePress(view, Qt::LeftButton, {}, ring);
+    QCOMPARE(d->pick(view->rayAt(ring)), PlacementDraggers::Handle::Rotate);
+    QTest::mouseMove(view, quarter);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, quarter);
+    const double turned = doc()->current().object.yaw;
+    QVERIFY2(std::abs(porter::wrapAngle(turned - yaw - M_PI / 2)) < 0.05, qPrintable(QString("yaw %1 -> %2").arg(yaw).arg(turned)));
+    QCOMPARE(doc()->current().object.position.x(), 0.5);
+
+    // Each drag is one undo step.
+    action(window_.get(), "actionUndo")->trigger();
+    QCOMPARE(doc()->current().object.yaw, yaw);
+    QCOMPARE(doc()->current().bases[0], moved);
+    action(window_.get(), "actionUndo")->trigger();
+    QCOMPARE(doc()->current().bases[0], before);
+    QVERIFY(window_->feedback().charactersColliding.at(0));
+    action(window_.get(), "actionRedo")->trigger();
+    QCOMPARE(doc()->current().bases[0], moved);
+
+    // A press off the draggers is the camera's: nothing moves.
+    const QPoint corner(5, 5);
+    QCOMPARE(d->pick(view->rayAt(corner)), PlacementDraggers::Handle::None);
+    QTest::mousePress(view, Qt::LeftButton, {}, corner);
+    QVERIFY(!d->dragging());
+    QTest::mouseMove(view, corner + QPoint(40, 0));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, corner + QPoint(40, 0));
+    QCOMPARE(doc()->current().bases[0], moved);
   }
 
   void recoveryFileIsOfferedAfterACrash() {

@@ -19,6 +19,7 @@
 #include "animation/pipeline.hpp"
 #include "gui/animation_drawing.hpp"
 #include "gui/inspector.hpp"
+#include "gui/log_panel.hpp"
 #include "gui/main_window.hpp"
 #include "gui/planning_panel.hpp"
 #include "gui/roadmap_drawing.hpp"
@@ -77,6 +78,16 @@ private slots:
     QVERIFY(panel->button(Stage::Learn)->isEnabled());
     QVERIFY(!panel->button(Stage::Plan)->isEnabled());
     QVERIFY(!inspector_->run(Stage::Animate));  // refused before Plan
+    QVERIFY(panel->button(Stage::All)->isEnabled());
+    // Run all cancelled while it learns leaves no roadmap.
+    panel->button(Stage::All)->click();
+    QVERIFY(inspector_->worker()->running());
+    panel->cancelButton()->click();
+    inspector_->waitIdle();
+    QCOMPARE(inspector_->doneStage(), -1);
+    QVERIFY(!panel->button(Stage::Plan)->isEnabled());
+    QCOMPARE(panel->timeLabel(Stage::All)->text(), QString("cancelled"));
+    QVERIFY(window_->logPanel()->toPlainText().contains("Run all cancelled"));
   }
 
   void threeStagesScrubAndExport() {
@@ -192,6 +203,58 @@ private slots:
     QVERIFY(QImage(dir.filePath("frames/" + files.first())) != QImage(dir.filePath("frames/" + files.last())));
   }
 
+  // Run all (Algorithm 3) by its button; then Tune and Animate cancelled, each leaving the results it found.
+  void runAllThenCancelTuneAndAnimate() {
+    QVERIFY(window_->openScene(sceneFile("workout")));
+    PlanningPanel* panel = inspector_->panel();
+    QVERIFY(panel->button(Stage::All)->isEnabled());
+    QSignalSpy spy(inspector_, &Inspector::stageFinished);
+    QTest::mouseClick(panel->button(Stage::All), Qt::LeftButton);
+    QVERIFY(inspector_->worker()->running());
+    QVERIFY(panel->cancelButton()->isEnabled());
+    QVERIFY(!panel->button(Stage::All)->isEnabled());
+    inspector_->waitIdle();
+    QCOMPARE(spy.size(), 1);
+    animation::Pipeline* p = inspector_->pipeline();
+    QVERIFY(p);
+    QVERIFY(!p->attempts().empty());
+    const QString log = window_->logPanel()->toPlainText();
+    for (std::size_t i = 0; i < p->attempts().size(); ++i)
+      QVERIFY2(log.contains(QString("Attempt %1: %2").arg(i + 1).arg(QString::fromStdString(p->attempts()[i]))),
+               qPrintable(log));
+    QVERIFY(inspector_->doneStage() >= static_cast<int>(Stage::Animate));  // the workout always plans
+    QVERIFY(inspector_->tuned());
+    QCOMPARE(spy.at(0).at(1).toBool(), inspector_->doneStage() == static_cast<int>(Stage::Tune));
+    for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::All})
+      QVERIFY2(panel->timeLabel(s)->text().endsWith(" s"), stageName(s));
+    QCOMPARE(inspector_->timeline()->frameCount(), p->animation().numFrames());
+    QVERIFY(panel->button(Stage::Tune)->isEnabled());
+
+    const int done = inspector_->doneStage();
+    const std::vector<porter::Pose> tuned = p->animation().object;
+    const int collidedBefore = p->residualBefore().collidingFrames;
+    QVERIFY(!tuned.empty());
+    for (Stage s : {Stage::Tune, Stage::Animate}) {
+      spy.clear();
+      // click(): no events are processed between the two (a repaint could outlast the stage).
+      panel->button(s)->click();
+      QVERIFY(inspector_->worker()->running());
+      QVERIFY(panel->cancelButton()->isEnabled());
+      panel->cancelButton()->click();
+      inspector_->waitIdle();
+      QCOMPARE(spy.size(), 1);
+      QVERIFY2(!spy.at(0).at(1).toBool(), qPrintable(window_->logPanel()->toPlainText()));
+      QCOMPARE(inspector_->doneStage(), done);
+      QCOMPARE(panel->timeLabel(s)->text(), QString("cancelled"));
+      QVERIFY(window_->logPanel()->toPlainText().contains(QString("%1 cancelled").arg(stageName(s))));
+      QCOMPARE(static_cast<int>(p->animation().object.size()), static_cast<int>(tuned.size()));
+      for (std::size_t k = 0; k < tuned.size(); ++k) QVERIFY(p->animation().object[k].isApprox(tuned[k], 0));
+      QCOMPARE(p->residualBefore().collidingFrames, collidedBefore);
+      QVERIFY(inspector_->tuned());
+      QVERIFY(panel->button(Stage::Tune)->isEnabled());
+    }
+  }
+
   void cancelABuild() {
     QVERIFY(window_->openScene(sceneFile("office")));
     PlanningPanel* panel = inspector_->panel();
@@ -213,7 +276,7 @@ private slots:
     QCOMPARE(inspector_->doneStage(), -1);
     QVERIFY(!panel->button(Stage::Plan)->isEnabled());
     QVERIFY(panel->button(Stage::Learn)->isEnabled());
-    QCOMPARE(panel->timeLabel(Stage::Learn)->text(), QString("failed"));
+    QCOMPARE(panel->timeLabel(Stage::Learn)->text(), QString("cancelled"));
   }
 };
 
