@@ -215,6 +215,8 @@ void MainWindow::createMenus() {
   view->addSeparator();
   view->addAction(tr("Frame &all"), QKeySequence("Ctrl+0"), view_, &SceneView::frameAll)
       ->setObjectName("actionFrameAll");
+  view->addAction(tr("Frame &selection"), QKeySequence("F"), this, &MainWindow::frameSelection)
+      ->setObjectName("actionFrameSelection");
   QAction* grid = view->addAction(tr("&Grid and axes"));
   grid->setObjectName("actionGrid");
   grid->setCheckable(true);
@@ -598,6 +600,26 @@ bool MainWindow::restoreRecovery() {
   log_->warning(tr("Restored unsaved changes%1 from %2")
                     .arg(origin.isEmpty() ? QString() : tr(" to %1").arg(origin), Autosave::recoveryFile()));
   return true;
+}
+
+void MainWindow::frameSelection() {
+  osg::Node* node = nullptr;
+  const ScenePart p = tree_->selectedPart();
+  if (drawing_ && doc_) {
+    switch (p.kind) {
+      case ScenePart::Kind::EnvironmentItem: node = drawing_->environmentNode(p.index); break;
+      case ScenePart::Kind::Character:
+        if (p.index >= 0 && p.index < static_cast<int>(doc_->scene().characters.size()))
+          node = drawing_->characterNode(p.index);
+        break;
+      // The start and the goal are shown as the current configuration: the object is where they are.
+      case ScenePart::Kind::Object:
+      case ScenePart::Kind::Start:
+      case ScenePart::Kind::Goal: node = drawing_->objectNode(); break;
+      case ScenePart::Kind::None: break;
+    }
+  }
+  view_->frameNode(node);
 }
 
 void MainWindow::showStandardView(StandardView v) {

@@ -81,6 +81,8 @@ public slots:
   void openWithDialog();
   bool saveWithDialog();
   void showStandardView(porter::gui::StandardView view);
+  /// Frames the part selected in the scene tree (the whole scene when nothing is).
+  void frameSelection();
   /// Adds a mesh file (any format Assimp reads) as an environment item at the origin; false on error.
   bool addMeshFile(const QString& path);
   /// Adds a primitive ("box", "cylinder", "sphere") as an environment item beside the object.

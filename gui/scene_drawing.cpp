@@ -37,8 +37,10 @@ osg::ref_ptr<osg::MatrixTransform> meshNode(const porter::TriangleMesh& mesh, co
 SceneDrawing::SceneDrawing(const porter::Scene& scene) : root_(new osg::Group), cut_(new osg::ClipNode) {
   root_->setName(scene.name);
   cut_->setName("environment");
-  for (const porter::EnvironmentItem& item : scene.environment)
-    if (item.mesh) cut_->addChild(meshNode(*item.mesh, kEnvironmentColour, item.pose, item.name));
+  for (const porter::EnvironmentItem& item : scene.environment) {
+    items_.push_back(item.mesh ? meshNode(*item.mesh, kEnvironmentColour, item.pose, item.name) : nullptr);
+    if (items_.back()) cut_->addChild(items_.back());
+  }
   root_->addChild(cut_);
 
   if (scene.object.mesh) {

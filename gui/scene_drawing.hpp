@@ -29,6 +29,8 @@ public:
   /// The object's node (null when it has no mesh) and character i's, for highlighting.
   osg::Node* objectNode() const { return object_.get(); }
   osg::Node* characterNode(std::size_t i) const { return characters_.at(i)->node(); }
+  /// Environment item i's node, null when it has no mesh or there is no such item.
+  osg::Node* environmentNode(std::size_t i) const { return i < items_.size() ? items_[i].get() : nullptr; }
 
   /// Hides (true) or shows the environment above cutHeight(). Starts cut away.
   void setCutAway(bool on);
@@ -40,6 +42,7 @@ public:
 private:
   osg::ref_ptr<osg::Group> root_;
   osg::ref_ptr<osg::ClipNode> cut_;  ///< holds the environment
+  std::vector<osg::ref_ptr<osg::MatrixTransform>> items_;  ///< per environment item, null without a mesh
   double cutHeight_ = 0;
   osg::ref_ptr<osg::MatrixTransform> object_;
   std::vector<std::unique_ptr<CharacterNode>> characters_;

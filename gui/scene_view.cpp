@@ -170,11 +170,21 @@ void SceneView::placeCamera(const CameraPose& pose) {
   update();
 }
 
-void SceneView::frameAll() {
+void SceneView::frameBounds(const osg::BoundingBox& box) {
   osg::Vec3d eye, center, up;
   manipulator_->getTransformation(eye, center, up);
   const double aspect = double(std::max(width(), 1)) / std::max(height(), 1);
-  placeCamera(frameBox(sceneBound(), eye - center, up, kFovyDeg, aspect));
+  placeCamera(frameBox(box, eye - center, up, kFovyDeg, aspect));
+}
+
+void SceneView::frameAll() { frameBounds(sceneBound()); }
+
+void SceneView::frameNode(osg::Node* node) {
+  if (!node) return frameAll();
+  osg::ComputeBoundsVisitor visitor;
+  node->accept(visitor);
+  if (!visitor.getBoundingBox().valid()) return frameAll();
+  frameBounds(visitor.getBoundingBox());
 }
 
 void SceneView::setStandardView(StandardView view) {
@@ -290,7 +300,8 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
 void SceneView::wheelEvent(QWheelEvent* e) {
   const int dy = e->angleDelta().y();
   if (dy == 0) return;
-  events()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP : osgGA::GUIEventAdapter::SCROLL_DOWN);
+  // The orbit manipulator moves away on SCROLL_UP; a wheel turned forward should come closer, as elsewhere.
+  events()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_DOWN : osgGA::GUIEventAdapter::SCROLL_UP);
   update();
 }
 

@@ -51,6 +51,9 @@ public:
   /// Keeps the viewing direction and moves the camera so the whole scene is in view (the grid's centre
   /// area when the scene is empty). Also makes that the home position (Space key).
   void frameAll();
+  /// Keeps the viewing direction and moves the camera so that `node` (in world coordinates, its own transform
+  /// included) fills the view; also makes that the home position. Null or empty: frameAll().
+  void frameNode(osg::Node* node);
   /// Looks at the whole scene from a standard direction; also makes that the home position.
   void setStandardView(porter::gui::StandardView view);
 
@@ -88,6 +91,7 @@ private:
   osgGA::EventQueue* events() const;
   osg::BoundingBox sceneBound() const;
   void placeCamera(const CameraPose& pose);
+  void frameBounds(const osg::BoundingBox& box);
   void updateProjection(int w, int h);
 
   osg::ref_ptr<osgViewer::Viewer> viewer_;

@@ -7,6 +7,7 @@
 #include <QFrame>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
@@ -17,6 +18,8 @@
 
 #include <cmath>
 #include <memory>
+
+#include <osg/ComputeBoundsVisitor>
 
 #include "core/math.hpp"
 #include "core/scene.hpp"
@@ -295,6 +298,92 @@ private slots:
     QTest::mouseMove(view, corner + QPoint(40, 0));
     QTest::mouseRelease(view, Qt::LeftButton, {}, corner + QPoint(40, 0));
     QCOMPARE(doc()->current().bases[0], moved);
+  }
+
+  void frameSelectionCentresThePart() {
+    SceneView* view = window_->sceneView();
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Character, 0}));
+    view->frameAll();
+    osg::ComputeBoundsVisitor bounds;
+    window_->drawing()->characterNode(0)->accept(bounds);
+    const osg::Vec3d centre = bounds.getBoundingBox().center();
+    osg::Vec3d eye, ahead, up;
+    view->viewMatrix().getLookAt(eye, ahead, up);
+    const double before = (eye - centre).length();
+    const osg::Vec3d direction = ahead - eye;
+    action(window_.get(), "actionFrameSelection")->trigger();
+    view->viewMatrix().getLookAt(eye, ahead, up);
+    QVERIFY2((eye - centre).length() < before, qPrintable(QString("%1 -> %2").arg(before).arg((eye - centre).length())));
+    QVERIFY(((ahead - eye) - direction).length() < 1e-6);  // the same viewing direction
+    const QPointF shown = view->toWidget(centre);
+    QVERIFY2(std::abs(shown.x() - view->width() / 2.0) < 3 && std::abs(shown.y() - view->height() / 2.0) < 3,
+             qPrintable(QString("(%1, %2)").arg(shown.x()).arg(shown.y())));
+  }
+
+  // File > New from template, File > Recent files, an environment mesh read by Assimp, the out-of-reach flag
+  // and the translucent shells, as the menus reach them.
+  void templateRecentMeshReachAndShells() {
+    auto* templates = window_->findChild<QMenu*>("menuTemplates");
+    QVERIFY(templates && templates->isEnabled());
+    QAction* workout = nullptr;
+    for (QAction* a : templates->actions())
+      if (a->text() == "workout") workout = a;
+    QVERIFY(workout);
+    workout->trigger();
+    QVERIFY(doc());
+    QVERIFY(window_->currentFile().isEmpty());  // untitled: Save asks where
+    QVERIFY(window_->windowTitle().startsWith("untitled"));
+    QCOMPARE(QString::fromStdString(doc()->scene().name), QString("workout"));
+
+    // The athlete far from the board cannot hold it: outside the reachable cooperative space.
+    QVERIFY(window_->feedback().reachable);
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::Character, 0}));
+    panel()->spinBox(0)->setValue(-3.0);
+    QVERIFY(!window_->feedback().reachable);
+    QVERIFY(panel()->feedbackLabel()->text().contains("Outside the reachable cooperative space"));
+    action(window_.get(), "actionUndo")->trigger();
+    QVERIFY(window_->feedback().reachable);
+
+    window_->showStandardView(StandardView::Top);
+    const QImage without = window_->sceneView()->grabImage();
+    action(window_.get(), "actionShells")->trigger();
+    const QImage with = window_->sceneView()->grabImage();
+    saveForInspection(with, "authoring_shells.png");
+    int changed = 0;
+    for (int y = 0; y < with.height(); ++y)
+      for (int x = 0; x < with.width(); ++x) changed += with.pixel(x, y) != without.pixel(x, y);
+    QVERIFY2(changed > 500, qPrintable(QString("%1 pixels changed").arg(changed)));
+    action(window_.get(), "actionShells")->trigger();
+    QCOMPARE(window_->sceneView()->grabImage(), without);
+
+    QMenu* recent = nullptr;
+    for (QMenu* m : window_->findChildren<QMenu*>())
+      if (m->title() == tr("&Recent files")) recent = m;
+    QVERIFY(recent);
+    emit recent->aboutToShow();
+    QAction* small = nullptr;
+    for (QAction* a : recent->actions())
+      if (!small && a->text() == "small.json") small = a;  // the most recent first
+    QVERIFY2(small, "small.json is not among the recent files");
+    small->trigger();
+    QCOMPARE(window_->currentFile(), QFileInfo(path_).absoluteFilePath());
+
+    // A mesh file Assimp reads: a unit square pyramid as OBJ (6 triangles).
+    const QString obj = write("pyramid.obj",
+                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
+                              "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\n");
+    const std::size_t n = doc()->scene().environment.size();
+    QVERIFY(window_->addMeshFile(obj));
+    QCOMPARE(doc()->scene().environment.size(), n + 1);
+    QCOMPARE(doc()->scene().environment.back().mesh->polygonCount(), std::size_t(6));
+    QVERIFY(window_->logPanel()->toPlainText().contains("Added pyramid.obj (6 triangles)"));
+    QVERIFY(window_->drawing()->environmentNode(n));
+    const QString junk = write("junk.obj", "this is not a mesh\n");
+    QVERIFY(!window_->addMeshFile(junk));
+    QVERIFY(window_->errorBannerText().contains("junk.obj"));
+    QCOMPARE(doc()->scene().environment.size(), n + 1);
+    action(window_.get(), "actionUndo")->trigger();
+    QCOMPARE(doc()->scene().environment.size(), n);
   }
 
   void recoveryFileIsOfferedAfterACrash() {

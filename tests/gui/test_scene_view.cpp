@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QMouseEvent>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <osg/Geode>
 
@@ -123,6 +124,43 @@ private slots:
     send(QEvent::MouseButtonRelease, {160, 90}, Qt::LeftButton, Qt::NoButton);
     view_->grabImage();  // the manipulator consumes the queued events during the frame
     QVERIFY(!same(before, view_->viewMatrix()));
+  }
+
+  // The middle button pans (the viewing direction stays), the wheel zooms (forward: closer).
+  void middleDragPansAndWheelZooms() {
+    view_->setSceneRoot(boxNode({0.5, 0.5, 0.5}).get());
+    view_->setStandardView(StandardView::Iso);
+    const osg::Matrixd before = view_->viewMatrix();
+    auto send = [this](QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons buttons) {
+      QMouseEvent e(type, p, view_->mapToGlobal(p), button, buttons, Qt::NoModifier);
+      QApplication::sendEvent(view_.get(), &e);
+    };
+    send(QEvent::MouseButtonPress, {100, 90}, Qt::MiddleButton, Qt::MiddleButton);
+    for (int x = 110; x <= 160; x += 10) send(QEvent::MouseMove, {x, 90}, Qt::NoButton, Qt::MiddleButton);
+    send(QEvent::MouseButtonRelease, {160, 90}, Qt::MiddleButton, Qt::NoButton);
+    view_->grabImage();
+    const osg::Matrixd panned = view_->viewMatrix();
+    QVERIFY(!same(before, panned));
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) QVERIFY(std::abs(before(r, c) - panned(r, c)) < 1e-9);  // same direction
+
+    auto eyeDistance = [this] {
+      osg::Vec3d eye, centre, up;
+      view_->viewMatrix().getLookAt(eye, centre, up);
+      return eye.length();
+    };
+    const double far = eyeDistance();
+    auto wheel = [this](int dy) {
+      QWheelEvent e(QPointF(100, 90), view_->mapToGlobal(QPointF(100, 90)), QPoint(), QPoint(0, dy), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(view_.get(), &e);
+      view_->grabImage();
+    };
+    wheel(120);
+    const double near = eyeDistance();
+    QVERIFY2(near < far, qPrintable(QString("%1 -> %2").arg(far).arg(near)));
+    wheel(-120);
+    QVERIFY(eyeDistance() > near);
   }
 };
 
