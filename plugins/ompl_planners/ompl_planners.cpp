@@ -131,7 +131,14 @@ public:
     std::lock_guard omplOnly(omplLock());
     seedOmpl(static_cast<std::uint32_t>(rng_.next() >> 32));
     const ob::SpaceInformationPtr si = makeSpaceInformation(space_, rng_, !directed_);
-    const auto& adapter = static_cast<const SpaceAdapter&>(*si->getStateSpace());
+    auto& adapter = static_cast<SpaceAdapter&>(*si->getStateSpace());
+    // The guide path Porter's planners are seeded with (PathPlanning calls seed() on every planner): OMPL's
+    // planners get it as their first samples (kept for later queries: a solved query replaces the roadmap).
+    std::vector<VecX> guide;
+    for (int i = 0; i < roadmap_.numNodes(); ++i)
+      if (roadmap_.node(i).kind == planner::NodeKind::Guide) guide.push_back(roadmap_.node(i).q);
+    if (!guide.empty()) guide_ = std::move(guide);
+    adapter.setFirstSamples(guide_);
     ob::ScopedState<> s(si), g(si);
     adapter.fromVec(start, s.get());
     adapter.fromVec(goal, g.get());
@@ -194,6 +201,7 @@ private:
   std::string kind_;
   Allocator alloc_;
   bool directed_;
+  std::vector<VecX> guide_;
 };
 
 template <class P>

@@ -11,7 +11,10 @@ namespace {
 class Sampler final : public ob::StateSampler {
 public:
   explicit Sampler(const SpaceAdapter* s) : ob::StateSampler(s), s_(*s) {}
-  void sampleUniform(ob::State* state) override { s_.fromVec(s_.space().sample(s_.rng()), state); }
+  void sampleUniform(ob::State* state) override {
+    if (const VecX* q = s_.nextFirstSample()) s_.fromVec(*q, state);
+    else s_.fromVec(s_.space().sample(s_.rng()), state);
+  }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     const VecX c = s_.toVec(near);
     const VecX q = s_.space().sample(s_.rng());

@@ -3,6 +3,7 @@
 // path) and sampler are the Space's, a validity checker and a motion validator that call the Space (so every
 // collision check is counted where Porter's own planners count theirs). OMPL's states are only converted here.
 #include <memory>
+#include <vector>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProjectionEvaluator.h>
@@ -35,6 +36,16 @@ public:
 
   planner::Space& space() const { return space_; }
   Rng& rng() const { return rng_; }
+  /// Configurations the sampler hands out first, in order, before drawing from the Space: the guide path that
+  /// seeds Porter's own planners (Planner::seed), so that OMPL's planners start from the same knowledge.
+  void setFirstSamples(std::vector<VecX> qs) {
+    firstSamples_ = std::move(qs);
+    nextFirst_ = 0;
+  }
+  /// The next of those, or nullptr once they are used up.
+  const VecX* nextFirstSample() const {
+    return nextFirst_ < firstSamples_.size() ? &firstSamples_[nextFirst_++] : nullptr;
+  }
   VecX toVec(const ob::State* s) const;
   void fromVec(const VecX& q, ob::State* s) const;
 
@@ -54,6 +65,8 @@ private:
   Rng& rng_;
   double extent_ = 1;
   VecX lowSample_, highSample_;
+  std::vector<VecX> firstSamples_;
+  mutable std::size_t nextFirst_ = 0;
 };
 
 /// Builds the space information (state space, validity checker, motion validator) of a Space. bothWays: a

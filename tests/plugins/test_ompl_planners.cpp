@@ -148,6 +148,26 @@ TEST_F(OmplPlanners, EveryOneGivesTheSamePathForTheSameSeed) {
   }
 }
 
+TEST_F(OmplPlanners, TheGuideThatSeedsPortersPlannersIsTheirFirstSamples) {
+  // A guide through both gaps, seeded as PathPlanning seeds every planner: PRM's first milestones are exactly its
+  // configurations, so its path goes through them (a drawn sample would never land on them exactly).
+  const std::vector<VecX> guide = {Vec2(0.2, 0.7), Vec2(0.325, 0.875), Vec2(0.5, 0.5), Vec2(0.675, 0.125),
+                                   Vec2(0.8, 0.3)};
+  WallWorld w;
+  PlannerOptions o;
+  o.rrtStep = 0.1;
+  auto p = makePlanner("ompl:PRM", w, 5, o);
+  p->seed(guide);
+  const QueryResult r = p->query(kStart, kGoal);
+  ASSERT_TRUE(r.success) << r.reason;
+  for (const VecX& g : {guide[1], guide[3]})
+    EXPECT_NE(std::find(r.waypoints.begin(), r.waypoints.end(), g), r.waypoints.end()) << g.transpose();
+  // A second query (failure recovery asks again) still starts from the guide.
+  const QueryResult again = p->query(kStart, kGoal);
+  ASSERT_TRUE(again.success) << again.reason;
+  EXPECT_NE(std::find(again.waypoints.begin(), again.waypoints.end(), guide[1]), again.waypoints.end());
+}
+
 TEST_F(OmplPlanners, PlansAShippedSceneThroughTheReducedSpace) {
   Scene scene = loadScene(std::string(PORTER_DATA_DIR) + "/scenes/office.json");
   PathPlanningOptions o;
