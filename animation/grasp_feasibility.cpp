@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 #include "animation/generate_animation.hpp"
 #include "animation/ik/human_arm_ik.hpp"
 #include "animation/ik/robot_arm_ik.hpp"
 #include "animation/locomotion/locomotion_controller.hpp"
+#include "core/collision_world.hpp"
 #include "core/error.hpp"
+#include "core/kinematics.hpp"
+#include "core/primitives.hpp"
 
 namespace porter::animation {
 
@@ -76,6 +80,19 @@ struct GraspFeasibility::Check {
   VecX near;                     // robot: rest arm angles (solveAll's tie-break only)
 };
 
+// The pelvis and the spine and head of every kept walking posture of each mannequin, as one group in the planar
+// base frame, and the object: the object must stay clear of the trunk carrying it. Stage I's locomotion bound
+// stops at the pelvis, so nothing else keeps a box held at the chest out of it once the gait leans the trunk.
+// With them, capsules over the end of each mannequin's forearm, fixed in the object's frame and pointing from the
+// grasp to the shoulder as the start places it: the hands are as wide as what they hold, and a path that
+// grazes a door jamb with the object leaves no room for them (stage III can't pull a hand off its grasp).
+struct GraspFeasibility::Trunks {
+  CollisionWorld world;
+  GroupId object = -1, forearms = -1;
+  std::vector<std::pair<int, GroupId>> trunks;  // (character, group)
+  std::mutex mutex;  // the world's poses are shared state; operator() is called from the planner's threads
+};
+
 GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& library,
                                    const GraspFeasibilityOptions& options)
     : objectDofs_(scene.object.keepHorizontal ? 4 : 6),
@@ -85,6 +102,9 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
   const std::vector<Clip> lib = library.empty() ? loadLibrary() : library;
   // Per mannequin, the shoulder frames of every clip at every sampled phase, reduced to the distinct ones.
   std::vector<std::unique_ptr<LocomotionController>> controllers(scene.characters.size());
+  std::vector<std::vector<VecX>> trunkPostures(scene.characters.size());
+  std::vector<Shape> forearms;
+  const Pose objectAtStart = objectPose(scene.start.object);
   for (const Grasp& g : scene.object.grasps) {
     const int c = characterIndex(scene, g.character);
     if (c < 0 || !scene.characters[c].character)
@@ -118,7 +138,18 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
       }
       // GENERATEANIMATION shrugs when the arm alone can't reach: so may the test, by the whole range.
       const Shrug shrug = shrugOf(ch, *arm);
+      if (options.checkForearms && !all.empty()) {
+        const Vec3 shoulder = objectAtStart.inverse() *
+                              (basePose(scene.start.bases.at(c)) * all.front().translation());
+        const Vec3 grip = g.frame.translation();
+        const Vec3 d = (shoulder - grip).normalized();
+        Pose at = Pose::Identity();
+        at.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix();
+        at.translation() = grip + 0.5 * magic::kForearmLength * d;
+        forearms.push_back(makeCapsule(magic::kForearmRadius, magic::kForearmLength, at));
+      }
       for (std::size_t i : spanningPostures(all, options.postureTolerance)) {
+        trunkPostures[c].push_back(configs[i]);
         check->shoulders.push_back(all[i]);
         VecX q = configs[i];
         if (shrug.joint >= 0) q[shrug.index] = shrug.rest + shrug.range;
@@ -141,9 +172,56 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
     }
     checks_.push_back(std::move(check));
   }
+  if (options.checkTrunk || !forearms.empty()) {
+    trunks_ = std::make_unique<Trunks>();
+    for (const EnvironmentItem& it : scene.environment) trunks_->world.addStatic(*it.mesh, it.pose, it.name);
+    trunks_->world.finalize();
+    trunks_->object = trunks_->world.addGroup(scene.object.collisionShapes, "object");
+    if (!forearms.empty()) trunks_->forearms = trunks_->world.addGroup(forearms, "forearms");
+  }
+  if (options.checkTrunk) {
+    for (std::size_t c = 0; c < scene.characters.size(); ++c) {
+      if (trunkPostures[c].empty()) continue;
+      const Model& m = scene.characters[c].character->model;
+      Data d(m);
+      std::vector<Shape> shapes;
+      for (const VecX& q : trunkPostures[c]) {
+        forwardKinematics(m, d, q);
+        for (int b = 0; b < m.numBodies(); ++b) {
+          if (b != 0 && m.joint(b).group != DofGroup::Adaptability) continue;
+          for (Shape sh : m.body(b).collision) {
+            sh.offset = d.bodyPoses[b] * sh.offset;
+            shapes.push_back(std::move(sh));
+          }
+        }
+      }
+      trunks_->trunks.push_back({static_cast<int>(c), trunks_->world.addGroup(shapes, scene.characters[c].name)});
+    }
+  }
 }
 
 GraspFeasibility::~GraspFeasibility() = default;
+
+bool GraspFeasibility::trunkClear(const Pose& object, const VecX& q) const {
+  if (!trunks_) return true;
+  std::lock_guard<std::mutex> lock(trunks_->mutex);
+  if (trunks_->forearms >= 0) {
+    trunks_->world.setPose(trunks_->forearms, object);
+    if (trunks_->world.collidesWithEnvironment(trunks_->forearms)) return false;
+  }
+  trunks_->world.setPose(trunks_->object, object);
+  for (const auto& [c, g] : trunks_->trunks) {
+    trunks_->world.setPose(g, basePose(q.segment<3>(objectDofs_ + 3 * c)));
+    if (trunks_->world.collides(g, trunks_->object)) return false;
+  }
+  return true;
+}
+
+std::uint64_t GraspFeasibility::collisionChecks() const {
+  if (!trunks_) return 0;
+  std::lock_guard<std::mutex> lock(trunks_->mutex);
+  return trunks_->world.checkCount();
+}
 
 int GraspFeasibility::postures(int grasp) const {
   const Check& c = *checks_.at(grasp);
@@ -178,6 +256,10 @@ int GraspFeasibility::failures(const VecX& q, bool firstOnly) const {
                 std::to_string(dofs_));
   const Pose object = objectOf(q, horizontal_);
   int n = 0;
+  if (!trunkClear(object, q)) {
+    if (firstOnly) return 1;
+    ++n;
+  }
   for (int g = 0; g < static_cast<int>(checks_.size()); ++g) {
     const Vec3 base = q.segment<3>(objectDofs_ + 3 * checks_[g]->character);
     for (int p = 0; p < postures(g); ++p) {

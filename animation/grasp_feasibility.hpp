@@ -8,6 +8,7 @@
 // margin so that the blended postures in between close too. Like GENERATEANIMATION, a posture may lift the
 // clavicle (shrugOf) when the arm alone falls short.
 // It is installed into the planner through planner::ConfigurationFilter; the planner knows nothing of arms.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,9 @@ constexpr int kGraspPhases = 8;
 /// count as this many metres per radian, kGraspRotationWeight).
 constexpr double kGraspPostureTolerance = 0.05;
 constexpr double kGraspRotationWeight = 0.3;
+/// m: the capsule over a grasping mannequin's hand and forearm end that must stay off the environment.
+constexpr double kForearmLength = 0.15;
+constexpr double kForearmRadius = 0.05;
 }  // namespace magic
 
 struct GraspFeasibilityOptions {
@@ -36,6 +40,10 @@ struct GraspFeasibilityOptions {
   /// arm runs out of limits, and refusing those configurations leaves stage I no path at all (GENERATEANIMATION
   /// then reports those frames as IK failures instead).
   bool checkRobots = false;
+  /// Also keep the object clear of each mannequin's pelvis, spine and head in the kept walking postures.
+  bool checkTrunk = true;
+  /// Also keep each mannequin's grasping hand and the end of its forearm off the environment.
+  bool checkForearms = true;
 };
 
 class GraspFeasibility {
@@ -49,16 +57,22 @@ public:
   /// True when every grasp closes by IK from every kept posture of its character (reduced configuration of
   /// the scene, size reducedDofs(scene)). Thread-safe.
   bool operator()(const VecX& reduced) const;
-  /// Number of (grasp, posture) pairs that fail; 0 exactly when operator() is true.
+  /// Number of (grasp, posture) pairs that fail, plus one when the object meets a trunk; 0 exactly when
+  /// operator() is true.
   int failures(const VecX& reduced) const;
   /// Postures kept for grasp g (robots: 1 when checked; 0 when not, or when the analytic IK doesn't fit the arm).
   int postures(int grasp) const;
+  /// Collision queries of the trunk test so far.
+  std::uint64_t collisionChecks() const;
 
 private:
   struct Check;
+  struct Trunks;
   bool closes(const Check& c, const Pose& object, const Vec3& base, int posture) const;
+  bool trunkClear(const Pose& object, const VecX& reduced) const;
   int failures(const VecX& reduced, bool firstOnly) const;
   std::vector<std::unique_ptr<Check>> checks_;  // one per grasp, in scene.object.grasps order
+  std::unique_ptr<Trunks> trunks_;
   int objectDofs_ = 4, dofs_ = 0;
   bool horizontal_ = true;
 };

@@ -259,18 +259,26 @@ Solid::Solid(const std::vector<Vec3>& positions, const std::vector<std::array<in
     if (!((unique[w[1]] - unique[w[0]]).cross(unique[w[2]] - unique[w[0]]).norm() > 0)) continue;
     tris.push_back(w);
   }
-  std::vector<int> root(unique.size());
+  // Parts are triangles joined through shared edges, not vertices: solids that merely touch (a door's casing
+  // against its jamb, sharing a corner) stay apart. Joined through a vertex, their union is not a closed
+  // surface where the faces coincide, and the parity test would see the doorway between them as inside.
+  std::vector<int> root(tris.size());
   std::iota(root.begin(), root.end(), 0);
   auto find = [&](int x) {
     while (root[x] != x) x = root[x] = root[root[x]];
     return x;
   };
-  for (const auto& t : tris) {
-    root[find(t[1])] = find(t[0]);
-    root[find(t[2])] = find(t[0]);
+  {
+    std::map<std::pair<int, int>, int> firstWithEdge;
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      for (int e = 0; e < 3; ++e) {
+        const int a = tris[i][e], b = tris[i][(e + 1) % 3];
+        auto [it, added] = firstWithEdge.emplace(std::make_pair(std::min(a, b), std::max(a, b)), static_cast<int>(i));
+        if (!added) root[find(static_cast<int>(i))] = find(it->second);
+      }
   }
   std::map<int, std::vector<int>> byRoot;  // ordered: parts come out in a fixed order
-  for (std::size_t i = 0; i < tris.size(); ++i) byRoot[find(tris[i][0])].push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < tris.size(); ++i) byRoot[find(static_cast<int>(i))].push_back(static_cast<int>(i));
   for (const auto& [r, members] : byRoot) {
     auto part = std::make_unique<SolidPart>();
     std::map<int, int> local;

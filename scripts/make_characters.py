@@ -65,7 +65,9 @@ def mannequin():
     thigh, shank, ankle_h = 0.245 * H, 0.246 * H, 0.039 * H
     hip_z = ankle_h + shank + thigh  # 0.927 m
     pelvis_z = hip_z + 0.07
-    hip_y = 0.191 * H / 2            # hip width 0.191 H
+    hip_half = 0.191 * H / 2         # hip breadth 0.191 H, across the thighs' outer surfaces
+    thigh_r = 0.07
+    hip_y = hip_half - thigh_r       # hip joint centre: the thigh's outer surface at the hip breadth
     shoulder_z = 0.818 * H
     shoulder_y = 0.2 * H / 2         # between shoulder joint centres
 
@@ -82,7 +84,7 @@ def mannequin():
         joints.append(d)
 
     j("root", "freeflyer", None, "pelvis", origin(), "locomotion", [-1000, -1000, -10], [1000, 1000, 10],
-      collision=[capsule(0.11, 0.2, (0, 0, -0.03), (math.pi / 2, 0, 0))])
+      collision=[capsule(0.11, 2 * (hip_half - 0.11), (0, 0, -0.03), (math.pi / 2, 0, 0))])
     # Spine and head (adaptability).
     lumbar_z, abdomen_z, thorax_z, neck_z, head_z = 0.08, 0.09, 0.11, 0.25, 0.07
     j("lumbar", "spherical", "pelvis", "lumbar", origin((0, 0, lumbar_z)), "adaptability",
@@ -125,7 +127,7 @@ def mannequin():
         flex_lo, flex_hi = (D(-120), D(30)) if side > 0 else (D(-30), D(120))
         j(f"{p}_hip", "spherical", "pelvis", f"{p}_thigh", origin((0, s * hip_y, hip_z - pelvis_z), limb_frame_rpy(side)),
           "locomotion", [D(-40), D(-45), flex_lo], [D(40), D(25), flex_hi],
-          collision=[capsule_along_x(0.07, thigh - 0.14, 0.07)])
+          collision=[capsule_along_x(thigh_r, thigh - 2 * thigh_r, thigh_r)])
         j(f"{p}_knee", "revolute", f"{p}_thigh", f"{p}_shin", origin((thigh, 0, 0)), "locomotion", [0.0], [D(140)],
           axis=[0, 0, s], collision=[capsule_along_x(0.05, shank - 0.1, 0.05)])
         # Foot frame: x down, forward is -y on the left, +y on the right.

@@ -58,6 +58,7 @@ private:
   // Runs of frames of the block where `hit` holds for the animation as it is now (first, last), runs closer than
   // kMergeGap frames merged: their ramps would overlap anyway.
   std::vector<std::pair<int, int>> runs(const Check& hit);
+  Vec3 escapeDirection(int first, int last);
 
   BodyWorld& world_;
   Animation& anim_;
@@ -116,6 +117,28 @@ void GraspTuner::place(int k) {
   placed_ = k;
   world_.placeObject(obj_);
   for (int ci : carriers_) world_.placeCharacter(ci, q_[ci]);
+}
+
+// Horizontal unit vector from where the carriers' grasp chains and the object touch the environment in frames
+// [first, last] towards the middle of what they carry (zero when nothing touches it): the way out.
+Vec3 GraspTuner::escapeDirection(int first, int last) {
+  Vec3 sum = Vec3::Zero();
+  std::vector<GroupId> mineGroups{world_.objectGroup()};
+  for (int ci : carriers_)
+    for (int b : world_.chainBodies(ci, Chain::Grasp)) mineGroups.push_back(world_.group(ci, b));
+  for (int k = first; k <= last; ++k) {
+    world_.placeFrame(anim_, k);
+    const Vec3 centre = anim_.object[k].translation();
+    for (const Contact& c : world_.world().allContacts(0.0)) {
+      if (c.b != CollisionWorld::kEnvironment) continue;
+      if (std::find(mineGroups.begin(), mineGroups.end(), c.a) == mineGroups.end()) continue;
+      Vec3 d = centre - c.point;
+      d.z() = 0;
+      if (d.norm() > 1e-6) sum += c.depth * d.normalized();
+    }
+  }
+  placed_ = -1;
+  return sum.norm() > 1e-9 ? Vec3(sum / sum.norm()) : Vec3::Zero();
 }
 
 std::vector<std::pair<int, int>> GraspTuner::runs(const Check& hit) {
@@ -228,17 +251,28 @@ BlockOutcome GraspTuner::run() {
       }
       return true;
     };
+    const Vec3 away = escapeDirection(first, last);
     const Sampler active = [&](LoopSample& cand) {
+      // Half the samples keep the swivels: a random one as often swings an elbow into what it should leave.
+      const bool keepSwivel = rng_.uniform() < magic::kKeepSwivelShare;
       for (int l : mine_)
-        cand.swivel.push_back(loops_.loops()[l].human
+        cand.swivel.push_back(loops_.loops()[l].human && !keepSwivel
                                   ? rng_.uniform(-magic::kMaxSwivelOffset, magic::kMaxSwivelOffset)
                                   : 0.0);
       for (int tries = 0; tries < 20; ++tries) {
-        do {
-          cand.shift = Vec3(rng_.uniform(-1, 1), rng_.uniform(-1, 1), rng_.uniform(-1, 1));
-        } while (cand.shift.squaredNorm() > 1);
-        cand.shift *= magic::kMaxObjectShift;
-        cand.yaw = rng_.uniform(-magic::kMaxObjectYaw, magic::kMaxObjectYaw);
+        if (away.squaredNorm() > 0 && rng_.uniform() < magic::kEscapeShare) {
+          // Biased towards leaving the obstacle: a jamb beside an arm needs the object moved across, and a
+          // uniform draw in the ball seldom moves it far enough that way.
+          cand.shift = rng_.uniform(magic::kMinEscapeShift, magic::kMaxObjectShift) * away +
+                       magic::kEscapeJitter * Vec3(rng_.uniform(-1, 1), rng_.uniform(-1, 1), rng_.uniform(-1, 1));
+          cand.yaw = rng_.uniform(-0.5, 0.5) * magic::kMaxObjectYaw;
+        } else {
+          do {
+            cand.shift = Vec3(rng_.uniform(-1, 1), rng_.uniform(-1, 1), rng_.uniform(-1, 1));
+          } while (cand.shift.squaredNorm() > 1);
+          cand.shift *= magic::kMaxObjectShift;
+          cand.yaw = rng_.uniform(-magic::kMaxObjectYaw, magic::kMaxObjectYaw);
+        }
         if (insideShells(cand)) return true;
       }
       return false;

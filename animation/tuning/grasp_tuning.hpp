@@ -21,11 +21,18 @@ constexpr double kMaxObjectShift = 0.12;   ///< metres: largest object displacem
 constexpr double kMaxObjectYaw = 0.25;     ///< radians: largest object yaw change sampled
 /// Metres: lever from a displacement of the hands to a joint rotation, for the speed bound (about a forearm).
 constexpr double kArmLever = 0.3;
+/// Collision-free candidates compared before the closest is kept.
 constexpr int kGraspCandidates = 4;
 /// Share of an arm's colliding frames its swivel may leave for the object to clear.
 constexpr double kUnsolvedFraction = 0.25;
 /// Frames: colliding runs closer than this are tuned as one (their ramps would overlap).
-constexpr int kMergeGap = 6;        ///< collision-free candidates compared before the closest is kept
+constexpr int kMergeGap = 6;
+/// Share of the active part's samples drawn along the way out of the obstacle, and how they are drawn (metres).
+constexpr double kEscapeShare = 0.6;
+constexpr double kMinEscapeShift = 0.03;
+constexpr double kEscapeJitter = 0.02;
+/// Share of the active part's samples that keep every elbow's swivel.
+constexpr double kKeepSwivelShare = 0.5;
 }  // namespace magic
 
 /// Tunes one grasp block of `anim` in place (the arms of block.character, and the object with every loop on it).

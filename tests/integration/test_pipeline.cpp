@@ -61,16 +61,16 @@ TEST(Pipeline, ColumnsAllStages) {
   expectVerified(out);
 }
 
-// Known gaps (issue 5 notes): the factory's robot runs out of arm at a turn (closure error ~0.11 m on 22 frames),
-// and the office's walker brushes door jambs with a thigh (a locomotion collision) until replanning runs out of
-// ways through the one doorway. Run them with --gtest_also_run_disabled_tests.
+// Known gap (issue 4 notes): the factory's robot runs out of arm at a turn (closure error ~0.11 m on a few dozen
+// frames). Run it with --gtest_also_run_disabled_tests.
 TEST(Pipeline, DISABLED_FactoryAllStages) {
   const std::string out = freshDir("pipe_factory");
   expectTunedAndClosed(planAll(scenePath("factory"), 1, out));
   expectVerified(out);
 }
 
-TEST(Pipeline, DISABLED_OfficeAllStages) {
+// The paper's first scene (§6.1): through two doorways, the arms tuned where they meet a jamb.
+TEST(Pipeline, OfficeAllStages) {
   const std::string out = freshDir("pipe_office");
   expectTunedAndClosed(planAll(scenePath("office"), 1, out));
   expectVerified(out);

@@ -13,6 +13,7 @@
 #include "cli/mesh_penetration.hpp"
 #include "core/character.hpp"
 #include "core/error.hpp"
+#include "core/primitives.hpp"
 #include "core/kinematics.hpp"
 
 using namespace porter;
@@ -165,6 +166,35 @@ TEST(GltfVerify, PenetrationIsSymmetricAndIgnoresFarSolids) {
   EXPECT_GE(ab.point.z(), 0.49 - 1e-9);
   EXPECT_LE(ab.point.z(), 0.5 + 1e-9);
   EXPECT_EQ(penetration(a, pa, b, makePose(Vec3(3, 0, 0)), 1e-3).depth, 0);
+}
+
+TEST(GltfVerify, TouchingSolidsOfOneMeshKeepTheGapBetweenThemOutside) {
+  // The office's door frame as one mesh: two jambs and a lintel, each with casings on both faces of the wall that
+  // touch it (corners shared, faces coplanar). Joined through shared vertices they made one surface that is not
+  // closed where the faces coincide, and points of the doorway read as inside.
+  TriangleMesh frame;
+  auto add = [&](const Vec3& half, const Vec3& at) { frame.append(primitiveMesh(Primitive::box(half)), makePose(at)); };
+  for (double s : {-1.0, 1.0}) {
+    add(Vec3(0.075, 0.01, 1.05), Vec3(0, s * 0.49, 1.05));
+    for (double x : {-0.0825, 0.0825}) add(Vec3(0.0075, 0.035, 1.085), Vec3(x, s * 0.515, 1.085));
+  }
+  add(Vec3(0.075, 0.5, 0.01), Vec3(0, 0, 2.09));
+  for (double x : {-0.0825, 0.0825}) add(Vec3(0.0075, 0.55, 0.035), Vec3(x, 0, 2.135));
+  const Solid door(frame.vertices, frame.triangles);
+  EXPECT_EQ(door.openParts(), 0);
+  // A carried box (42 cm square) and a walker's waist (a capsule across the body) passing through, clear of the
+  // jambs by 4 to 13 cm.
+  const TriangleMesh box = primitiveMesh(Primitive::box(Vec3(0.21, 0.21, 0.09)));
+  const TriangleMesh waist = capsuleMesh(0.115, 0.08);
+  const Solid a(box.vertices, box.triangles), b(waist.vertices, waist.triangles);
+  for (double y = -0.13; y <= 0.13 + 1e-9; y += 0.026)
+    for (double x : {-0.1, 0.0, 0.094, 0.2})
+      EXPECT_EQ(penetration(a, makePose(Vec3(x, y, 1.22)), door, Pose::Identity(), 1e-3).depth, 0) << x << " " << y;
+  for (double y = -0.245; y <= 0.245 + 1e-9; y += 0.035)
+    for (double x : {-0.03, 0.0, 0.02, 0.05})
+      EXPECT_EQ(penetration(b, makePose(Vec3(x, y, 1.18), kPi / 2), door, Pose::Identity(), 1e-3).depth, 0)
+          << x << " " << y;
+  EXPECT_GT(penetration(b, makePose(Vec3(0, 0.36, 1.18), kPi / 2), door, Pose::Identity(), 1e-3).depth, 0.005);
 }
 
 // ------------------------------------------------------------------------------------------------------------
