@@ -60,6 +60,7 @@ double targetSeconds(const std::string& scene) {
 
 struct Row {
   Stat frames, learn, path, traj, loco, manip, residual, total, nodes, checks, before, after, retries, animRate;
+  Stat collisionS, collisionTests, filterS, filterTests, steerS, cacheHits;  // stage I's validity profile
   int ok = 0;
 };
 
@@ -69,6 +70,13 @@ void addRun(Row& row, animation::Pipeline& pipe, bool ok, int characters) {
   row.learn.add(t.learn);
   row.nodes.add(pipe.planning().roadmap().numNodes());
   row.checks.add(static_cast<double>(pipe.planning().collisionChecks()));
+  const planner::ValidityProfile& vp = pipe.planning().space().profile();
+  row.collisionS.add(vp.collisionSeconds);
+  row.collisionTests.add(static_cast<double>(vp.collisionTests));
+  row.filterS.add(vp.filterSeconds);
+  row.filterTests.add(static_cast<double>(vp.filterTests));
+  row.steerS.add(vp.steerSeconds);
+  row.cacheHits.add(static_cast<double>(vp.pointCacheHits + vp.motionCacheHits));
   if (pipe.stage() < animation::PipelineStage::Animated) return;
   const double frames = static_cast<double>(pipe.planning().trajectory().frames.size());
   row.frames.add(frames);
@@ -107,7 +115,10 @@ nlohmann::json rowJson(const Row& r) {
           {"total_s", r.total.json()}, {"nodes", r.nodes.json()},       {"collision_checks", r.checks.json()},
           {"colliding_frames_before", r.before.json()}, {"colliding_frames_after", r.after.json()},
           {"retries", r.retries.json()}, {"animation_frames_per_s_per_character", r.animRate.json()},
-          {"slowest_stage", slowest(r)}};
+          {"slowest_stage", slowest(r)},
+          {"profile", {{"collision_s", r.collisionS.json()}, {"collision_tests", r.collisionTests.json()},
+                       {"filter_s", r.filterS.json()}, {"filter_tests", r.filterTests.json()},
+                       {"steer_s", r.steerS.json()}, {"cache_hits", r.cacheHits.json()}}}};
 }
 
 }  // namespace
@@ -124,6 +135,7 @@ int runBench(const std::vector<std::string>& args) {
   if (planners.empty()) planners = {"visprm"};
 
   nlohmann::json all = nlohmann::json::array();
+  std::vector<std::string> profiles;  // printed under the table
   std::cout << "| scene | planner | ok | fps | No. frames | learn ms | I. path ms | I. trajectory ms | II. locomotion ms | "
                "II. manipulation ms | III. residual ms | total ms | target ms | slowest | nodes | collision checks | "
                "colliding frames before → after | animation frames/s/character |\n"
@@ -159,6 +171,13 @@ int runBench(const std::vector<std::string>& args) {
                   << ms(row.total) << " | " << (target > 0 ? std::to_string(static_cast<int>(target * 1e3)) : "–")
                   << " | " << slowest(row) << " | " << num(row.nodes) << " | " << num(row.checks) << " | "
                   << num(row.before) << " → " << num(row.after) << " | " << num(row.animRate) << " |\n";
+        if (i == 0 && !row.collisionTests.v.empty()) {
+          std::ostringstream p;
+          p << scene.name << " " << pl << " (all stages, " << fps[0] << " fps): collision tests " << num(row.collisionTests)
+            << " in " << ms(row.collisionS) << " ms, grasp filter " << num(row.filterTests) << " in " << ms(row.filterS)
+            << " ms, steering " << ms(row.steerS) << " ms, cache hits " << num(row.cacheHits);
+          profiles.push_back(p.str());
+        }
         nlohmann::json j = rowJson(row);
         j["scene"] = scene.name;
         j["planner"] = pl;
@@ -170,6 +189,8 @@ int runBench(const std::vector<std::string>& args) {
     }
   }
   std::ofstream(jsonOut) << all.dump(1) << "\n";
+  std::cout << "\nvalidity profile, median (min–max):\n";
+  for (const std::string& p : profiles) std::cout << "  " << p << "\n";
   std::cout << "\nmedian (min–max) over " << runs << " runs with seeds 1.." << runs
             << "; total = learn + I + II + III of the successful runs; wrote " << jsonOut << "\n";
   return 0;

@@ -84,6 +84,20 @@ int runPlan(const std::vector<std::string>& args) {
                       {"path", {{"seconds", t.path}}},
                       {"trajectory", {{"seconds", t.trajectory}}}};
   report["reduced_dofs"] = plan.space().dimension();
+  {  // where the validity time went (every stage that asked the planning space)
+    const planner::ValidityProfile& vp = plan.space().profile();
+    const double checks = static_cast<double>(plan.collisionChecks());
+    report["profile"] = {{"configurations", vp.configurations},     {"motions", vp.motions},
+                         {"motions_rejected", vp.motionsRejected},   {"motion_points", vp.motionPoints},
+                         {"collision_tests", vp.collisionTests},     {"collision_rejections", vp.collisionRejections},
+                         {"filter_tests", vp.filterTests},           {"filter_rejections", vp.filterRejections},
+                         {"constraint_rejections", vp.constraintRejections},
+                         {"point_cache_hits", vp.pointCacheHits},    {"motion_cache_hits", vp.motionCacheHits},
+                         {"steer_s", vp.steerSeconds},               {"collision_s", vp.collisionSeconds},
+                         {"filter_s", vp.filterSeconds},
+                         {"us_per_collision_check", checks > 0 ? 1e6 * vp.collisionSeconds / checks : 0.0},
+                         {"other_s", t.learn + t.path - vp.steerSeconds - vp.collisionSeconds - vp.filterSeconds}};
+  }
   std::vector<std::string> exported;
   if (animated) {
     const animation::GenerateReport& gr = pipe.generateReport();

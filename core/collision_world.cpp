@@ -718,6 +718,7 @@ CollisionWorld::~CollisionWorld() = default;
 void CollisionWorld::addStatic(const TriangleMesh& mesh, const Pose& pose, const std::string& name) {
   impl_->staticMesh.append(mesh, pose);
   impl_->envDirty = true;
+  ++revision_;
 }
 
 void CollisionWorld::finalize() { impl_->finalize(); }
@@ -725,6 +726,7 @@ void CollisionWorld::finalize() { impl_->finalize(); }
 std::size_t CollisionWorld::staticPolygonCount() const { return impl_->staticMesh.polygonCount(); }
 
 GroupId CollisionWorld::addGroup(const std::vector<Shape>& shapes, const std::string& name) {
+  ++revision_;
   return impl_->addGroup(shapes, name);
 }
 
@@ -740,13 +742,18 @@ void CollisionWorld::setPose(GroupId g, const Pose& pose) {
 
 const Pose& CollisionWorld::pose(GroupId g) const { return impl_->group(g).pose; }
 
-void CollisionWorld::setEnabled(GroupId g, bool on) { impl_->group(g).enabled = on; }
+void CollisionWorld::setEnabled(GroupId g, bool on) {
+  Group& gr = impl_->group(g);
+  if (gr.enabled != on) ++revision_;
+  gr.enabled = on;
+}
 
 void CollisionWorld::ignorePair(GroupId a, GroupId b) {
   impl_->group(a);
   impl_->group(b);
   impl_->ignored[std::size_t(a) * impl_->ignoredStride + std::size_t(b)] = 1;
   impl_->ignored[std::size_t(b) * impl_->ignoredStride + std::size_t(a)] = 1;
+  ++revision_;
 }
 
 bool CollisionWorld::pairIgnored(GroupId a, GroupId b) const {
@@ -770,12 +777,13 @@ bool CollisionWorld::collides(GroupId a, GroupId b) {
 }
 
 bool CollisionWorld::anyCollision(const std::vector<GroupId>& groups, const std::vector<GroupId>& others,
-                                  bool selfToo) {
+                                  bool selfToo, bool withEnvironment) {
   ++checks_;
   for (GroupId g : groups) impl_->group(g);
   for (GroupId o : others) impl_->group(o);
-  for (GroupId g : groups)
-    if (impl_->vsEnvironment(impl_->groups[g])) return true;
+  if (withEnvironment)
+    for (GroupId g : groups)
+      if (impl_->vsEnvironment(impl_->groups[g])) return true;
   for (GroupId g : groups)
     for (GroupId o : others)
       if (impl_->vsGroup(g, o)) return true;

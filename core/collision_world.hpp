@@ -52,11 +52,17 @@ public:
   bool collidesWithEnvironment(GroupId g);
   bool collides(GroupId a, GroupId b);
   /// Any contact of any group in `groups` with the environment or with any group in `others` (pairs inside
-  /// `groups` are also tested when `selfToo`); ignored pairs skipped.
-  bool anyCollision(const std::vector<GroupId>& groups, const std::vector<GroupId>& others, bool selfToo = false);
+  /// `groups` are also tested when `selfToo`); ignored pairs skipped. Without `withEnvironment`, only the
+  /// pairs of groups (for a caller that has just tested each group against the environment).
+  bool anyCollision(const std::vector<GroupId>& groups, const std::vector<GroupId>& others, bool selfToo = false,
+                    bool withEnvironment = true);
 
   /// Every contact (deeper than `margin`) among the enabled groups and with the environment; one check.
   std::vector<Contact> allContacts(double margin = 0.0);
+
+  /// Changes whenever what a query can answer changes other than by setPose (statics, groups, enabling,
+  /// ignored pairs): callers that cache answers per configuration drop them when it moves.
+  std::uint64_t revision() const { return revision_; }
 
   /// Number of boolean or contact queries made since construction or the last resetCount().
   std::uint64_t checkCount() const { return checks_; }
@@ -66,6 +72,7 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::uint64_t checks_ = 0;
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace porter

@@ -1,13 +1,55 @@
 #include "planner/reduced_space.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "core/scene_check.hpp"
 
 namespace porter::planner {
 
+namespace {
+
+/// Adds the wall time of its scope to a profile field.
+class Timed {
+public:
+  explicit Timed(double& sum) : sum_(sum), t0_(std::chrono::steady_clock::now()) {}
+  ~Timed() { sum_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  Timed(const Timed&) = delete;
+  Timed& operator=(const Timed&) = delete;
+
+private:
+  double& sum_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+/// FNV-1a over the bits of the coordinates, folded with a seed (exact keys: equal bits, equal configuration).
+std::uint64_t hashBits(const VecX& q, std::uint64_t h = 1469598103934665603ull) {
+  const auto* p = reinterpret_cast<const unsigned char*>(q.data());
+  for (std::size_t i = 0; i < static_cast<std::size_t>(q.size()) * sizeof(double); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+bool sameBits(const VecX& a, const VecX& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
+}
+
+}  // namespace
+
 ReducedSpace::ReducedSpace(const Scene& scene)
-    : scene_(scene), sys_(scene), coop_(sys_), world_(makeCollisionWorld(scene)) {}
+    : scene_(scene), sys_(scene), coop_(sys_), world_(makeCollisionWorld(scene)) {
+  clearCaches();
+}
+
+void ReducedSpace::clearCaches() {
+  pointCache_.assign(std::size_t(1) << magic::kPointCacheBits, PointSlot{});
+  motionCache_.assign(std::size_t(1) << magic::kMotionCacheBits, MotionSlot{});
+  if (world_) cacheRevision_ = world_->revision();
+}
+
+void ReducedSpace::syncCaches() {
+  if (world_->revision() != cacheRevision_) clearCaches();
+}
 
 VecX ReducedSpace::sample(Rng& rng) {
   VecX q;
@@ -28,34 +70,69 @@ VecX ReducedSpace::sample(Rng& rng) {
 }
 
 bool ReducedSpace::collisionFree(const VecX& q) {
+  ++profile_.collisionTests;
+  Timed timed(profile_.collisionSeconds);
+  const bool free = collisionFreeUntimed(q);
+  if (!free) ++profile_.collisionRejections;
+  return free;
+}
+
+bool ReducedSpace::collisionFreeUntimed(const VecX& q) {
   CollisionWorld& w = *world_;
   w.setPose(kSceneObjectGroup, sys_.objectPose(q));
-  std::vector<GroupId> bounds;
-  for (int c = 0; c < sys_.numCharacters(); ++c) {
-    w.setPose(sceneCharacterGroup(c), basePose(sys_.base(q, c)));
-    bounds.push_back(sceneCharacterGroup(c));
+  if (bounds_.empty()) {
+    for (int c = 0; c < sys_.numCharacters(); ++c) bounds_.push_back(sceneCharacterGroup(c));
+    objectOnly_ = {kSceneObjectGroup};
   }
+  for (int c = 0; c < sys_.numCharacters(); ++c) w.setPose(sceneCharacterGroup(c), basePose(sys_.base(q, c)));
   // The object first: it is the body most likely to hit something in the air.
   if (w.collidesWithEnvironment(kSceneObjectGroup)) return false;
-  for (GroupId b : bounds)
+  for (GroupId b : bounds_)
     if (w.collidesWithEnvironment(b)) return false;
-  if (!bounds.empty() && w.anyCollision(bounds, {kSceneObjectGroup}, true)) return false;
+  // The bounds among themselves and with the object (each against the environment is done above).
+  if (!bounds_.empty() && w.anyCollision(bounds_, objectOnly_, true, false)) return false;
   return true;
 }
 
 bool ReducedSpace::passesFilter(const VecX& q) {
   if (!filter_) return true;
   ++filterChecks_;
-  if (filter_(q)) return true;
+  ++profile_.filterTests;
+  bool ok;
+  {
+    Timed timed(profile_.filterSeconds);
+    ok = filter_(q);
+  }
+  if (ok) return true;
   ++filterRejections_;
+  ++profile_.filterRejections;
   return false;
 }
 
 bool ReducedSpace::isValid(const VecX& q) {
-  if (!sys_.withinBounds(q)) return false;
-  if (!coop_.satisfied(q)) return false;  // cheap geometry before any collision query
-  if (!passesFilter(q)) return false;
-  return collisionFree(q);
+  ++profile_.configurations;
+  return configurationValid(q);
+}
+
+bool ReducedSpace::configurationValid(const VecX& q) {
+  if (!sys_.withinBounds(q) || !coop_.satisfied(q)) {  // cheap geometry before any collision query
+    ++profile_.constraintRejections;
+    return false;
+  }
+  syncCaches();
+  const std::uint64_t h = hashBits(q);
+  PointSlot& slot = pointCache_[h & ((std::size_t(1) << magic::kPointCacheBits) - 1)];
+  if (slot.hash == h && sameBits(slot.q, q)) {
+    ++profile_.pointCacheHits;
+    return slot.valid;
+  }
+  // Collisions before the filter: a collision query costs a few microseconds and rejects a third of the
+  // configurations the searches look at; the filter's arm IK costs 10-30 and rejects few (report.json profile).
+  const bool valid = collisionFree(q) && passesFilter(q);
+  slot.hash = h;
+  slot.q = q;
+  slot.valid = valid;
+  return valid;
 }
 
 std::string ReducedSpace::whyInvalid(const VecX& q) {
@@ -85,16 +162,48 @@ int ReducedSpace::resolutionSteps(double length, double step) const {
 bool ReducedSpace::checkMotion(const VecX& a, const VecX& b) { return checkMotionAt(a, b, 0); }
 
 bool ReducedSpace::checkMotionAt(const VecX& a, const VecX& b, double step) {
+  ++profile_.motions;
+  syncCaches();
+  const std::uint64_t h = hashBits(b, hashBits(a)) ^ std::hash<double>{}(step);
+  MotionSlot& slot = motionCache_[h & ((std::size_t(1) << magic::kMotionCacheBits) - 1)];
+  if (slot.hash == h && slot.step == step && sameBits(slot.a, a) && sameBits(slot.b, b)) {
+    ++profile_.motionCacheHits;
+    if (!slot.valid) ++profile_.motionsRejected;
+    return slot.valid;
+  }
+  const bool ok = motionValid(a, b, step);
+  if (!ok) ++profile_.motionsRejected;
+  // motionValid may have cleared the caches (clearCaches keeps the tables where they are).
+  MotionSlot& s = motionCache_[h & ((std::size_t(1) << magic::kMotionCacheBits) - 1)];
+  s.hash = h;
+  s.a = a;
+  s.b = b;
+  s.step = step;
+  s.valid = ok;
+  return ok;
+}
+
+bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
   if (!sys_.forwardFeasible(a, b)) return false;
-  const CompositePath path(sys_, a, b);
+  const CompositePath* built;
+  {
+    Timed timed(profile_.steerSeconds);
+    built = &cached(a, b);  // the planner often asked pathLength(a, b) just before
+  }
+  const CompositePath& path = *built;
   if (path.tooSharpForMannequins()) return false;
   const int n = resolutionSteps(path.length(), step);
   // Check the interior points coarse to fine (bisection order): a blocked path is found after few checks.
   for (int stride = 1 << static_cast<int>(std::ceil(std::log2(std::max(2, n)))); stride >= 1; stride /= 2)
     for (int i = stride; i < n; i += stride) {
       if ((i / stride) % 2 == 0 && stride * 2 <= n) continue;  // already checked at a coarser level
-      const VecX q = path.eval(static_cast<double>(i) / n);
-      if (!sys_.withinBounds(q) || !coop_.satisfied(q) || !passesFilter(q) || !collisionFree(q)) return false;
+      VecX q;
+      {
+        Timed timed(profile_.steerSeconds);
+        q = path.eval(static_cast<double>(i) / n);
+      }
+      ++profile_.motionPoints;
+      if (!configurationValid(q)) return false;
     }
   return true;
 }

@@ -19,12 +19,34 @@ namespace magic {
 constexpr double kGuideShare = 0.5;
 constexpr double kGuideSpread = 0.15;
 constexpr double kGuideYawSpread = 0.15;
+/// Slots (powers of two) of the direct-mapped caches of configuration and local-path validity: the guide search
+/// checks a step lazily then at full resolution, and the roadmap checks the guide's steps again.
+constexpr int kPointCacheBits = 15;
+constexpr int kMotionCacheBits = 13;
 }  // namespace magic
 
 /// An extra validity test of a reduced configuration, applied after the cooperative constraints and before any
 /// collision query, at every configuration isValid and checkMotion look at. Stage II installs one that asks its
 /// arm IK whether every grasp closes (animation/grasp_feasibility.hpp); the planner itself knows nothing of it.
+/// It must answer from the configuration alone: answers are cached until setFilter or the world changes.
 using ConfigurationFilter = std::function<bool(const VecX& reducedConfig)>;
+
+/// Where the validity time of a ReducedSpace goes, summed since construction or resetProfile(): how many
+/// configurations and local paths were looked at, and the wall time of steering (building composite paths and
+/// evaluating them), of the extra filter, and of collision queries. Reports and benchmarks print it.
+struct ValidityProfile {
+  std::uint64_t configurations = 0;      ///< isValid calls
+  std::uint64_t motions = 0;             ///< checkMotion / checkMotionAt calls
+  std::uint64_t motionsRejected = 0;
+  std::uint64_t motionPoints = 0;        ///< configurations examined on local paths
+  std::uint64_t collisionTests = 0;      ///< configurations given to the collision world
+  std::uint64_t collisionRejections = 0;
+  std::uint64_t filterTests = 0, filterRejections = 0;
+  std::uint64_t constraintRejections = 0;  ///< bounds or cooperative constraints
+  std::uint64_t pointCacheHits = 0;        ///< configurations answered from the cache (no query made)
+  std::uint64_t motionCacheHits = 0;       ///< local paths answered from the cache
+  double steerSeconds = 0, collisionSeconds = 0, filterSeconds = 0;
+};
 
 class ReducedSpace final : public Space {
 public:
@@ -48,11 +70,16 @@ public:
   void setGuide(std::vector<VecX> guide) { guide_ = std::move(guide); }
   const std::vector<VecX>& guide() const { return guide_; }
   /// Installs (or, empty, removes) the extra validity test.
-  void setFilter(ConfigurationFilter filter) { filter_ = std::move(filter); }
+  void setFilter(ConfigurationFilter filter) {
+    filter_ = std::move(filter);
+    clearCaches();
+  }
   bool hasFilter() const { return static_cast<bool>(filter_); }
   /// Configurations the filter was asked about, and how many it refused.
   std::uint64_t filterChecks() const { return filterChecks_; }
   std::uint64_t filterRejections() const { return filterRejections_; }
+  const ValidityProfile& profile() const { return profile_; }
+  void resetProfile() { profile_ = ValidityProfile{}; }
   /// Why q is invalid, in words (empty when valid); for reports and the studio.
   std::string whyInvalid(const VecX& q);
   /// Number of configurations a local path of this length is checked at (step: metres between them; 0: the
@@ -62,7 +89,25 @@ public:
   bool checkMotionAt(const VecX& a, const VecX& b, double step);
 
 private:
+  /// Validity of one configuration, remembered while the world and the filter stay as they are.
+  struct PointSlot {
+    std::uint64_t hash = 0;
+    VecX q;
+    bool valid = false;
+  };
+  struct MotionSlot {
+    std::uint64_t hash = 0;
+    VecX a, b;
+    double step = -1;
+    bool valid = false;
+  };
+  void clearCaches();
+  void syncCaches();
+  /// Bounds, cooperative constraints, collisions then the filter (the cheapest test that rejects most first).
+  bool configurationValid(const VecX& q);
   bool collisionFree(const VecX& q);
+  bool collisionFreeUntimed(const VecX& q);
+  bool motionValid(const VecX& a, const VecX& b, double step);
   bool passesFilter(const VecX& q);
   const CompositePath& cached(const VecX& a, const VecX& b) const;
 
@@ -74,6 +119,11 @@ private:
   std::vector<VecX> guide_;
   ConfigurationFilter filter_;
   std::uint64_t filterChecks_ = 0, filterRejections_ = 0;
+  ValidityProfile profile_;
+  std::vector<PointSlot> pointCache_;
+  std::vector<MotionSlot> motionCache_;
+  std::uint64_t cacheRevision_ = 0;
+  std::vector<GroupId> bounds_, objectOnly_;  ///< the locomotion bounds' groups, and the object's (no allocation per query)
 };
 
 }  // namespace porter::planner

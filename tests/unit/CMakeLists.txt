@@ -20,6 +20,7 @@ add_executable(porter_unit_planner
   test_planner_module.cpp
   test_planners.cpp
   test_reduced_space.cpp
+  test_local_path_validator.cpp
   test_reeds_shepp.cpp
   test_bezier_steering.cpp
   test_straight_line.cpp
