@@ -112,8 +112,13 @@ std::optional<osg::Vec3d> PlacementDraggers::onPlane(const ViewRay& ray) const {
   return ray.from + d * t;
 }
 
+void PlacementDraggers::setVisible(bool on) {
+  root_->setNodeMask(on ? ~0u : 0u);
+  if (!on) handle_ = Handle::None;
+}
+
 PlacementDraggers::Handle PlacementDraggers::pick(const ViewRay& ray) const {
-  if (part_.kind == ScenePart::Kind::None) return Handle::None;
+  if (part_.kind == ScenePart::Kind::None || !visible()) return Handle::None;
   // The geometry first: the nearest dragger part the ray passes through.
   osg::ref_ptr<osgUtil::LineSegmentIntersector> hits = new osgUtil::LineSegmentIntersector(ray.from, ray.to);
   osgUtil::IntersectionVisitor visitor(hits.get());

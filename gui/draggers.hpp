@@ -41,6 +41,9 @@ public:
   /// Places the draggers on the attached body again (after an edit, undo or redo).
   void follow();
   bool dragging() const { return handle_ != Handle::None; }
+  /// Hidden draggers are not drawn and grab nothing (while the view shows a frame of the results).
+  void setVisible(bool on);
+  bool visible() const { return root_->getNodeMask() != 0; }
 
   /// World position of the draggers' centre (metres) and the ring's radius.
   porter::Vec3 centre() const;

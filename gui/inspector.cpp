@@ -159,6 +159,7 @@ void Inspector::resetResults() {
   timeline_->setFrames(0, 25);
   velocity_->setTraces({});
   if (animation_) animation_->hide();
+  emit frameShown(false);
   done_ = -1;
   tuneRan_ = false;
   panel_->clearTimes();
@@ -436,6 +437,14 @@ void Inspector::showFrame(int k) {
     animation_->hide();
   }
   view_->update();
+  emit frameShown(animation_->shown());
+}
+
+void Inspector::hideFrame() {
+  if (!animation_ || !animation_->shown()) return;
+  animation_->hide();
+  view_->update();
+  emit frameShown(false);
 }
 
 bool Inspector::exportGltf(const QString& path) {

@@ -79,6 +79,8 @@ public:
   void waitIdle();
   /// Shows frame k of what the last stage made (trajectory or animation).
   void showFrame(int k);
+  /// Hides the shown frame, so that the scene's own bodies (being edited) are seen; the timeline shows it again.
+  void hideFrame();
 
   /// The animation the timeline shows (tuned, or before tuning when asked), null when there is none.
   const porter::animation::Animation* currentAnimation() const;
@@ -101,6 +103,8 @@ public:
 
 signals:
   void stageFinished(porter::gui::Stage stage, bool ok);
+  /// A frame of the results is drawn in place of the scene's own object and characters (or no longer is).
+  void frameShown(bool shown);
 
 private:
   void finished(const QString& name, bool ok, bool cancelled, const QString& message, double seconds);

@@ -89,6 +89,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(centre);
   createDocks();
   inspector_ = std::make_unique<Inspector>(this, view_, log_);
+  // The view shows either the results' frame or the configuration being edited, whichever was touched last;
+  // the draggers belong to the latter.
+  connect(inspector_.get(), &Inspector::frameShown, this, [this](bool shown) {
+    if (draggers_) draggers_->setVisible(!shown);
+  });
   createMenus();
   statusBar()->showMessage(tr("Ready"));
   resize(1200, 760);
@@ -395,6 +400,7 @@ void MainWindow::rebuildScene() {
 
 void MainWindow::onCurrentChanged() {
   if (!doc_ || !drawing_) return;
+  inspector_->hideFrame();  // an edit is seen on the scene's own bodies
   try {
     drawing_->show(doc_->current());
   } catch (const std::exception& e) {

@@ -3,7 +3,9 @@
 #include <QCheckBox>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
+#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -18,11 +20,14 @@
 
 #include "animation/pipeline.hpp"
 #include "gui/animation_drawing.hpp"
+#include "gui/draggers.hpp"
+#include "gui/frame_export.hpp"
 #include "gui/inspector.hpp"
 #include "gui/log_panel.hpp"
 #include "gui/main_window.hpp"
 #include "gui/planning_panel.hpp"
 #include "gui/roadmap_drawing.hpp"
+#include "gui/scene_document.hpp"
 #include "gui/scene_view.hpp"
 #include "gui/stage_worker.hpp"
 #include "gui/timeline.hpp"
@@ -201,6 +206,20 @@ private slots:
     saveForInspection(QImage(dir.filePath("frames/" + files.last())), "inspector_frame_last.png");
     // First and last frames differ: the group has moved.
     QVERIFY(QImage(dir.filePath("frames/" + files.first())) != QImage(dir.filePath("frames/" + files.last())));
+    // Video: through ffmpeg where it is installed; without it the menu entry is off and the log says why.
+    emit inspector_->exportMenu()->aboutToShow();
+    QAction* video = inspector_->exportMenu()->findChild<QAction*>("actionExportVideo");
+    if (!video) {
+      for (QAction* a : inspector_->exportMenu()->actions())
+        if (a->objectName() == "actionExportVideo") video = a;
+    }
+    QVERIFY(video);
+    const bool haveFfmpeg = !ffmpegPath().isEmpty();
+    QCOMPARE(video->isEnabled(), haveFfmpeg);
+    const QString mp4 = dir.filePath("anim.mp4");
+    QCOMPARE(inspector_->exportVideo(mp4, QSize(160, 100)), haveFfmpeg);
+    if (haveFfmpeg) QVERIFY(QFileInfo(mp4).size() > 0);
+    else QVERIFY(window_->logPanel()->toPlainText().contains("ffmpeg is not installed"));
   }
 
   // Run all (Algorithm 3) by its button; then Tune and Animate cancelled, each leaving the results it found.
@@ -229,6 +248,16 @@ private slots:
       QVERIFY2(panel->timeLabel(s)->text().endsWith(" s"), stageName(s));
     QCOMPARE(inspector_->timeline()->frameCount(), p->animation().numFrames());
     QVERIFY(panel->button(Stage::Tune)->isEnabled());
+    // A frame of the results hides the draggers; an edit shows the scene's own bodies and the draggers again,
+    // the timeline the frame.
+    QVERIFY(inspector_->animationDrawing()->shown());
+    QVERIFY(!window_->draggers()->visible());
+    window_->document()->setCurrentDof(0, 0.5);
+    QVERIFY(!inspector_->animationDrawing()->shown());
+    QVERIFY(window_->draggers()->visible());
+    inspector_->timeline()->setFrame(10);
+    QVERIFY(inspector_->animationDrawing()->shown());
+    QVERIFY(!window_->draggers()->visible());
 
     const int done = inspector_->doneStage();
     const std::vector<porter::Pose> tuned = p->animation().object;
