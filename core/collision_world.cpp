@@ -39,6 +39,7 @@ constexpr double kAabbSlack = 1e-5;         // metres added around float BVH que
 constexpr double kDegenerate = 1e-12;       // triangles with |n| below this times (longest edge)^2 are dropped
 constexpr double kConvexTolerance = 1e-6;   // relative to the mesh size, for the convexity test of mesh shapes
 constexpr double kConvexTestBudget = 4e7;   // vertices x triangles beyond which a mesh is not tested for convexity
+constexpr std::size_t kGroupCandidates = 32;  // triangles near a many-part group beyond which each part walks the BVH
 }  // namespace magic
 
 using AabbPair = std::pair<Vec3, Vec3>;
@@ -299,15 +300,47 @@ struct TriSoup {
 
   bool empty() const { return tris.empty(); }
 
+  /// f(triangle index) -> bool for every triangle whose BVH leaf box overlaps [qlo, qhi] (grown by the slack),
+  /// until one returns true. Bullet's stackless walk of its quantized tree, written out so that it stops there
+  /// (reportAabbOverlappingNodex walks on to the end); the root's escape index is the number of nodes.
+  template <class F>
+  bool walk(const Vec3& qlo, const Vec3& qhi, F&& f) const {
+    if (tris.empty() || !overlaps(qlo, qhi, lo, hi)) return false;
+    btOptimizedBvh* tree = bvh->getOptimizedBvh();
+    const Vec3 s = Vec3::Constant(magic::kAabbSlack);
+    if (!tree->isQuantized()) {
+      StopCallback<F> cb(f);
+      tree->reportAabbOverlappingNodex(&cb, bt(Vec3(qlo - s)), bt(Vec3(qhi + s)));
+      return cb.hit;
+    }
+    unsigned short qmin[3], qmax[3];
+    tree->quantizeWithClamp(qmin, bt(Vec3(qlo - s)), 0);
+    tree->quantizeWithClamp(qmax, bt(Vec3(qhi + s)), 1);
+    const btQuantizedBvhNode* node = &tree->getQuantizedNodeArray()[0];
+    const int end = node->isLeafNode() ? 1 : node->getEscapeIndex();
+    for (int i = 0; i < end;) {
+      const bool overlap = testQuantizedAabbAgainstQuantizedAabb(qmin, qmax, node->m_quantizedAabbMin,
+                                                                 node->m_quantizedAabbMax);
+      if (node->isLeafNode()) {
+        if (overlap && f(node->getTriangleIndex())) return true;
+        ++node;
+        ++i;
+      } else if (overlap) {
+        ++node;
+        ++i;
+      } else {
+        const int e = node->getEscapeIndex();
+        node += e;
+        i += e;
+      }
+    }
+    return false;
+  }
+
   /// f(const Tri&) -> bool for every candidate triangle overlapping [qlo, qhi], until one returns true.
   template <class F>
   bool anyOverlapping(const Vec3& qlo, const Vec3& qhi, F&& f) const {
-    if (tris.empty() || !overlaps(qlo, qhi, lo, hi)) return false;
-    auto g = [&](int i) { return f(tris[i]); };
-    StopCallback<decltype(g)> cb(g);
-    const Vec3 s = Vec3::Constant(magic::kAabbSlack);
-    bvh->getOptimizedBvh()->reportAabbOverlappingNodex(&cb, bt(Vec3(qlo - s)), bt(Vec3(qhi + s)));
-    return cb.hit;
+    return walk(qlo, qhi, [&](int i) { return f(tris[i]); });
   }
 };
 
@@ -521,6 +554,7 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<Part>> meshParts;           ///< one prototype part per mesh
   std::map<const TriangleMesh*, std::pair<MeshPtr, const Part*>> meshCache;  ///< mesh -> its prototype
   std::vector<Group> groups;
+  std::vector<int> near;              ///< environment triangles near a group (vsEnvironment's scratch)
   std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
   std::size_t ignoredStride = 0;
 
@@ -680,6 +714,26 @@ struct CollisionWorld::Impl {
     if (!g.enabled || env->empty()) return false;
     g.update();
     if (g.placed.empty() || !overlaps(g.lo, g.hi, env->lo, env->hi)) return false;
+    if (g.placed.size() > 1) {
+      // Many parts (a piano of a hundred boxes): one walk for the whole group's box first; usually it finds no
+      // triangle at all, or a few that each part then meets only where their boxes overlap.
+      near.clear();
+      const bool crowded = env->walk(g.lo, g.hi, [&](int i) {
+        near.push_back(i);
+        return near.size() > magic::kGroupCandidates;
+      });
+      if (!crowded) {
+        const Vec3 s = Vec3::Constant(magic::kAabbSlack);
+        for (int i : near) {
+          const Tri& t = env->tris[i];
+          const Vec3 tlo = t.v[0].cwiseMin(t.v[1]).cwiseMin(t.v[2]) - s;
+          const Vec3 thi = t.v[0].cwiseMax(t.v[1]).cwiseMax(t.v[2]) + s;
+          for (const Placed& q : g.placed)
+            if (overlaps(q.lo, q.hi, tlo, thi) && placedVsTriangle(q, t)) return true;
+        }
+        return false;
+      }
+    }
     for (const Placed& q : g.placed)
       if (placedVsSoup(q, *env)) return true;
     return false;
