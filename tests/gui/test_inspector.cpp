@@ -12,6 +12,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QTest>
 
 #include <memory>
@@ -172,6 +173,13 @@ private slots:
     stageScreenshot(window_.get(), inspector_, "studio_tune.png");
     panel->showRoadmap()->setChecked(true);
     panel->showUntuned()->setChecked(false);
+    // The step buttons move one frame.
+    inspector_->timeline()->setFrame(5);
+    QTest::mouseClick(inspector_->timeline()->findChild<QToolButton*>("stepForward"), Qt::LeftButton);
+    QCOMPARE(inspector_->timeline()->frame(), 6);
+    QTest::mouseClick(inspector_->timeline()->findChild<QToolButton*>("stepBackward"), Qt::LeftButton);
+    QTest::mouseClick(inspector_->timeline()->findChild<QToolButton*>("stepBackward"), Qt::LeftButton);
+    QCOMPARE(inspector_->timeline()->frame(), 4);
     // Playing advances the frame; pause stops it.
     inspector_->timeline()->setFrame(0);
     inspector_->timeline()->setSpeed(4);
@@ -298,6 +306,9 @@ private slots:
     // The GUI thread stays free while it learns: events are processed and the view redraws.
     QTest::qWait(600);
     QVERIFY(!window_->sceneView()->grabImage().isNull());
+    // The roadmap grows on screen while it is learned.
+    QTRY_VERIFY_WITH_TIMEOUT(inspector_->roadmapDrawing()->drawnNodes() > 0, 20000);
+    QVERIFY(inspector_->worker()->running());
     QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
     inspector_->waitIdle();
     QCOMPARE(spy.size(), 1);
