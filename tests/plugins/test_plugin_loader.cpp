@@ -6,6 +6,7 @@
 
 #include "planner/planner.hpp"
 #include "planner/steering/steering_registry.hpp"
+#include "plugins/host/plugin_api.hpp"
 #include "plugins/host/plugin_loader.hpp"
 
 using namespace porter;
@@ -25,7 +26,8 @@ TEST(PluginLoader, AnotherApiVersionIsReportedAndSkipped) {
   const plugins::PluginRecord r = plugins::loadPlugin(fixture("test_wrong_version_plugin"));
   EXPECT_FALSE(r.loaded);
   EXPECT_EQ(r.name, "wrong_version");
-  EXPECT_NE(r.error.find("API version"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("API version " + std::to_string(plugins::kPluginApiVersion - 1)), std::string::npos)
+      << r.error;
   EXPECT_TRUE(r.planners.empty());
 }
 
