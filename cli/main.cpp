@@ -21,7 +21,7 @@ void usage(std::ostream& out) {
          "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --json FILE\n"
          "  verify FILE.glb         check an exported animation frame by frame (intersections, grasp closure):\n"
          "                          --tolerance M (0.001), --json FILE; exit 5 when not clean\n"
-         "  plugins [--json]        the plugins loaded (planners, character formats) and from where\n"
+         "  plugins [--json]        the plugins loaded (planners, steering methods, character formats), from where\n"
          "  import-ompl PROBLEM.cfg --out SCENE.json\n"
          "                          an OMPL.app rigid-body problem as a scene (robot mesh as the object)\n"
          "  version                 print the version\n"
