@@ -119,6 +119,38 @@ TEST(SteeringRegistry, ASceneChoosesTheStraightLineForItsRobot) {
   EXPECT_EQ(plan(writeScene("default", "")).steering, "reeds_shepp");
 }
 
+TEST(SteeringRegistry, ACharacterFileNamesOneTheSceneMayOverride) {
+  // The built-in robot's file with a steering method of its own.
+  nlohmann::json c = nlohmann::json::parse(std::ifstream(std::string(PORTER_DATA_DIR) + "/characters/mobile_manipulator.json"));
+  const fs::path dir = fs::temp_directory_path() / ("porter_steering_character_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto sceneWith = [&](const std::string& fileSteering, const std::string& sceneSteering) {
+    c["steering"] = fileSteering;
+    std::ofstream(dir / "holonomic.json") << c.dump(2);
+    nlohmann::json s = nlohmann::json::parse(std::ifstream(writeScene("character", sceneSteering)));
+    s["characters"][0]["type"] = (dir / "holonomic.json").string();
+    std::ofstream(dir / "scene.json") << s.dump(2);
+    return loadScene((dir / "scene.json").string());
+  };
+  {
+    const Scene s = sceneWith("straight_line", "");
+    EXPECT_EQ(planner::ReducedSystem(s).steeringName(0), "straight_line");
+  }
+  {
+    const Scene s = sceneWith("straight_line", "bezier");
+    EXPECT_EQ(planner::ReducedSystem(s).steeringName(0), "bezier");
+  }
+  const Scene s = sceneWith("sideways", "");
+  try {
+    planner::ReducedSystem sys(s);
+    FAIL() << "an unknown steering method was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), (dir / "holonomic.json").string());
+    EXPECT_EQ(e.where(), "/steering");
+    EXPECT_NE(std::string(e.what()).find("'sideways'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SteeringPlugin, APluginsSteeringMethodIsUsedByAPlan) {
   const plugins::PluginRecord r = plugins::loadPlugin(PORTER_TEST_STEERING_PLUGIN);
   ASSERT_TRUE(r.loaded) << r.error;
