@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, then run Porter on the default scene (workout): describe it,
+# The main job: install what is missing, build, then run Porter on the default scene (the office, §6.1): describe it,
 # plan, animate and tune it (stages I, II and III, Algorithm 3), and open the studio on it — or, with no display, write the outputs and say where they are.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
 bash scripts/build.sh
-# The default is the workout scene: every stage succeeds there today (the office still fails in tuning, see README).
-scene="${1:-data/scenes/workout.json}"
+scene="${1:-data/scenes/office.json}"
 out="${2:-out/$(basename "$scene" .json)}"
 ./build/cli/porter info "$scene"
 ./build/cli/porter plan "$scene" --out "$out" || echo "porter plan failed: see $out/report.json (reason, attempts)"
