@@ -534,13 +534,26 @@ struct DeepestCallback : btCollisionWorld::ContactResultCallback {
 
 }  // namespace
 
-struct CollisionWorld::Impl {
-  // Bullet's machinery for allContacts().
+/// Bullet's machinery for allContacts(). Its configuration fills memory pools of a few megabytes, so it is made
+/// on the first allContacts(): a planner's world only ever asks boolean queries.
+struct BulletMachinery {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &config};
   btGImpactCollisionAlgorithm::CreateFunc gimpactCreate;
+
+  BulletMachinery() {
+    btGImpactCollisionAlgorithm::registerAlgorithm(&dispatcher);
+    for (int i = 0; i < MAX_BROADPHASE_COLLISION_TYPES; ++i) {  // registerAlgorithm skips the closest-point table
+      dispatcher.registerClosestPointsCreateFunc(GIMPACT_SHAPE_PROXYTYPE, i, &gimpactCreate);
+      dispatcher.registerClosestPointsCreateFunc(i, GIMPACT_SHAPE_PROXYTYPE, &gimpactCreate);
+    }
+  }
+};
+
+struct CollisionWorld::Impl {
+  std::unique_ptr<BulletMachinery> bullet;  ///< made by the first allContacts()
 
   TriangleMesh staticMesh;  ///< every addStatic() so far, in the world frame
   std::unique_ptr<TriSoup> env;
@@ -557,14 +570,6 @@ struct CollisionWorld::Impl {
   std::vector<int> near;              ///< environment triangles near a group (vsEnvironment's scratch)
   std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
   std::size_t ignoredStride = 0;
-
-  Impl() {
-    btGImpactCollisionAlgorithm::registerAlgorithm(&dispatcher);
-    for (int i = 0; i < MAX_BROADPHASE_COLLISION_TYPES; ++i) {  // registerAlgorithm skips the closest-point table
-      dispatcher.registerClosestPointsCreateFunc(GIMPACT_SHAPE_PROXYTYPE, i, &gimpactCreate);
-      dispatcher.registerClosestPointsCreateFunc(i, GIMPACT_SHAPE_PROXYTYPE, &gimpactCreate);
-    }
-  }
 
   Group& group(GroupId g) {
     if (g < 0 || g >= int(groups.size())) throw Error("CollisionWorld: no group " + std::to_string(g));
@@ -758,7 +763,8 @@ struct CollisionWorld::Impl {
   bool bulletContact(btCollisionObject* a, btCollisionObject* b, double margin, Contact& c) {
     DeepestCallback cb;
     cb.margin = margin;
-    world.contactPairTest(a, b, cb);
+    if (!bullet) bullet = std::make_unique<BulletMachinery>();
+    bullet->world.contactPairTest(a, b, cb);
     if (!cb.found) return false;
     c.depth = cb.depth;
     c.point = cb.point;
