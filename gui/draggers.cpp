@@ -164,6 +164,7 @@ void PlacementDraggers::move(const ViewRay& ray) {
     p.x() += q->x() - pressPoint_.x();
     p.y() += q->y() - pressPoint_.y();
   }
+  if (p == planar(doc_.current())) return;  // no step for a click without a move
   porter::SceneConfig c = startConfig_;
   if (part_.kind == ScenePart::Kind::Character) {
     c.bases[part_.index] = p;

@@ -19,6 +19,10 @@
 #include <QUndoGroup>
 #include <QVBoxLayout>
 
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
+
+#include <algorithm>
 #include <exception>
 #include <stdexcept>
 
@@ -95,6 +99,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (draggers_) draggers_->setVisible(!shown);
   });
   createMenus();
+  connect(view_, &SceneView::clicked, this, &MainWindow::selectAt);
   statusBar()->showMessage(tr("Ready"));
   resize(1200, 760);
   updateTitle();
@@ -606,6 +611,30 @@ bool MainWindow::restoreRecovery() {
   log_->warning(tr("Restored unsaved changes%1 from %2")
                     .arg(origin.isEmpty() ? QString() : tr(" to %1").arg(origin), Autosave::recoveryFile()));
   return true;
+}
+
+bool MainWindow::selectAt(const QPointF& pos) {
+  if (!doc_ || !drawing_) return false;
+  const ViewRay ray = view_->rayAt(pos);
+  osg::ref_ptr<osgUtil::LineSegmentIntersector> hits = new osgUtil::LineSegmentIntersector(ray.from, ray.to);
+  osgUtil::IntersectionVisitor visitor(hits.get());
+  drawing_->node()->accept(visitor);  // parts hidden while results are shown are not hit
+  const porter::Scene& s = doc_->scene();
+  for (const osgUtil::LineSegmentIntersector::Intersection& h : hits->getIntersections()) {
+    // Clip planes do not stop the ray: what the cut-away hides is not there to click.
+    if (drawing_->cutAway() && h.getWorldIntersectPoint().z() > drawing_->cutHeight()) continue;
+    const auto on = [&h](const osg::Node* n) {
+      return n && std::find(h.nodePath.begin(), h.nodePath.end(), n) != h.nodePath.end();
+    };
+    ScenePart part;
+    if (on(drawing_->objectNode())) part = {ScenePart::Kind::Object, -1};
+    for (std::size_t i = 0; i < s.characters.size() && part.kind == ScenePart::Kind::None; ++i)
+      if (on(drawing_->characterNode(i))) part = {ScenePart::Kind::Character, static_cast<int>(i)};
+    for (std::size_t i = 0; i < s.environment.size() && part.kind == ScenePart::Kind::None; ++i)
+      if (on(drawing_->environmentNode(i))) part = {ScenePart::Kind::EnvironmentItem, static_cast<int>(i)};
+    if (part.kind != ScenePart::Kind::None) return tree_->select(part);
+  }
+  return false;
 }
 
 void MainWindow::frameSelection() {

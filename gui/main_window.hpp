@@ -83,6 +83,8 @@ public slots:
   void showStandardView(porter::gui::StandardView view);
   /// Frames the part selected in the scene tree (the whole scene when nothing is).
   void frameSelection();
+  /// Selects the object, character or environment item under `pos` of the 3D view (nothing there: no change).
+  bool selectAt(const QPointF& pos);
   /// Adds a mesh file (any format Assimp reads) as an environment item at the origin; false on error.
   bool addMeshFile(const QString& path);
   /// Adds a primitive ("box", "cylinder", "sphere") as an environment item beside the object.

@@ -21,6 +21,9 @@ namespace {
 constexpr double kNear = 0.05, kFar = 1000.0;
 // Half size of the floor area framed when the scene is empty: the middle of the grid, metres.
 constexpr double kEmptySceneHalfSize = 3.0;
+namespace magic {
+constexpr double kClickSlopPx = 3;  ///< a press and release this close are a click, not an orbit
+}
 
 unsigned int osgButton(Qt::MouseButton b) {
   switch (b) {
@@ -259,6 +262,10 @@ void SceneView::mousePressEvent(QMouseEvent* e) {
     update();
     return;
   }
+  if (e->button() == Qt::LeftButton) {
+    pressAt_ = e->position();
+    clickPending_ = true;
+  }
   const qreal dpr = devicePixelRatioF();
   events()->getCurrentEventState()->setModKeyMask(osgModKeys(e->modifiers()));
   events()->mouseButtonPress(e->position().x() * dpr, e->position().y() * dpr, osgButton(e->button()));
@@ -271,6 +278,10 @@ void SceneView::mouseReleaseEvent(QMouseEvent* e) {
     if (pointer_) pointer_->release(rayAt(e->position()));
     update();
     return;
+  }
+  if (e->button() == Qt::LeftButton && clickPending_) {
+    clickPending_ = false;
+    if ((e->position() - pressAt_).manhattanLength() <= magic::kClickSlopPx) emit clicked(e->position());
   }
   const qreal dpr = devicePixelRatioF();
   events()->getCurrentEventState()->setModKeyMask(osgModKeys(e->modifiers()));

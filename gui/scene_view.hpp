@@ -74,6 +74,10 @@ public:
   /// The clear colour.
   static QColor backgroundColour();
 
+signals:
+  /// The left button went down and up without the pointer moving (nor a pointer handler taking it).
+  void clicked(const QPointF& pos);
+
 protected:
   void initializeGL() override;
   void resizeGL(int w, int h) override;
@@ -102,6 +106,8 @@ private:
   osg::ref_ptr<osg::Group> content_;      ///< holds what setSceneRoot gave, as its only child
   PointerHandler* pointer_ = nullptr;
   bool grabbed_ = false;  ///< the pointer handler holds the left button
+  QPointF pressAt_;       ///< where the left button went down, for clicked()
+  bool clickPending_ = false;
 };
 
 }  // namespace porter::gui

@@ -280,6 +280,11 @@ private slots:
     QVERIFY2(std::abs(porter::wrapAngle(turned - yaw - M_PI / 2)) < 0.05, qPrintable(QString("yaw %1 -> %2").arg(yaw).arg(turned)));
     QCOMPARE(doc()->current().object.position.x(), 0.5);
 
+    // A click on a handle is no edit.
+    const int steps = doc()->undoStack()->count();
+    QTest::mouseClick(view, Qt::LeftButton, {}, view->toWidget(osg::Vec3d(o.x(), o.y(), o.z())).toPoint());
+    QCOMPARE(doc()->undoStack()->count(), steps);
+    QCOMPARE(window_->sceneTree()->selectedPart(), (ScenePart{ScenePart::Kind::Object, -1}));
     // Each drag is one undo step.
     action(window_.get(), "actionUndo")->trigger();
     QCOMPARE(doc()->current().object.yaw, yaw);
@@ -298,6 +303,22 @@ private slots:
     QTest::mouseMove(view, corner + QPoint(40, 0));
     QTest::mouseRelease(view, Qt::LeftButton, {}, corner + QPoint(40, 0));
     QCOMPARE(doc()->current().bases[0], moved);
+  }
+
+  // A click on a body in the 3D view selects it (and puts the draggers on it); a click on nothing changes nothing.
+  void clickInTheViewSelects() {
+    SceneView* view = window_->sceneView();
+    window_->showStandardView(StandardView::Top);
+    QVERIFY(window_->sceneTree()->select({ScenePart::Kind::EnvironmentItem, 0}));  // no draggers on the wall
+    const QPoint crate = view->toWidget(osg::Vec3d(0.5, 0.1, 1.15)).toPoint();  // the crate's top
+    QTest::mouseClick(view, Qt::LeftButton, {}, crate);
+    QCOMPARE(window_->sceneTree()->selectedPart(), (ScenePart{ScenePart::Kind::Object, -1}));
+    QCOMPARE(window_->draggers()->attached(), (ScenePart{ScenePart::Kind::Object, -1}));
+    const QPoint wall = view->toWidget(osg::Vec3d(2.5, 1.0, 2.0)).toPoint();
+    QTest::mouseClick(view, Qt::LeftButton, {}, wall);
+    QCOMPARE(window_->sceneTree()->selectedPart(), (ScenePart{ScenePart::Kind::EnvironmentItem, 0}));
+    QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(3, 3));
+    QCOMPARE(window_->sceneTree()->selectedPart(), (ScenePart{ScenePart::Kind::EnvironmentItem, 0}));
   }
 
   void frameSelectionCentresThePart() {
