@@ -175,6 +175,12 @@ private slots:
     const QString copy = dir_->filePath("with_box.json");
     QVERIFY(window_->saveScene(copy));
     QCOMPARE(porter::loadScene(copy.toStdString()).environment.size(), n + 1);
+    // Removing is an edit too, undone like the others.
+    action(window_.get(), "actionRemoveItem")->trigger();
+    QCOMPARE(doc()->scene().environment.size(), n);
+    action(window_.get(), "actionUndo")->trigger();
+    QCOMPARE(doc()->scene().environment.size(), n + 1);
+    QCOMPARE(doc()->scene().environment.back().pose.translation().y(), -1.5);
     action(window_.get(), "actionUndo")->trigger();
     action(window_.get(), "actionUndo")->trigger();
     QCOMPARE(doc()->scene().environment.size(), n);
