@@ -29,7 +29,7 @@ namespace magic {
 constexpr std::uint64_t kChecksPerQueryIteration = 50;
 /// A goal is reached within this distance of the Space's metric (OMPL's goal threshold).
 constexpr double kGoalThreshold = 1e-9;
-/// PRM and SPARS: roadmap samples added per round before the solving thread looks for a solution.
+/// PRM and SPARS: roadmap samples added between two looks for a solution (both in the solving thread).
 constexpr unsigned kRoundSamples = 32;
 }  // namespace magic
 
@@ -53,7 +53,7 @@ const ob::PlannerTerminationCondition kAlreadyDone([] { return true; });
 
 /// OMPL's PRM grows its roadmap on timers (twice as long growing as expanding) while a second thread looks for a
 /// solution every millisecond: how far it got when it stopped depends on the machine. This one takes the same
-/// steps by counts (2:1) and looks for the solution itself after each round.
+/// steps by counts (2:1) and looks for the solution itself before each round.
 class CountedPRM final : public og::PRM {
 public:
   using og::PRM::PRM;
@@ -65,18 +65,18 @@ public:
       return first;
     pdef_->clearSolutionPaths();
     ob::PathPtr solution;
-    while (!ptc) {
-      const unsigned long target = milestoneCount() + magic::kRoundSamples;
-      growRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || milestoneCount() >= target; }));
-      unsigned bounces = 0;
-      expandRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || ++bounces > magic::kRoundSamples / 2; }));
+    for (;;) {  // the start and goal milestones may already be connected
       maybeConstructSolution(startM_, goalM_, solution);
       if (solution) {
         pdef_->addSolutionPath(solution, false, -1.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
       }
+      if (ptc) return ob::PlannerStatus::TIMEOUT;
+      const unsigned long target = milestoneCount() + magic::kRoundSamples;
+      growRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || milestoneCount() >= target; }));
+      unsigned bounces = 0;
+      expandRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || ++bounces > magic::kRoundSamples / 2; }));
     }
-    return ob::PlannerStatus::TIMEOUT;
   }
 };
 
@@ -91,17 +91,17 @@ public:
       return first;
     pdef_->clearSolutionPaths();
     ob::PathPtr solution;
-    while (!ptc && !reachedFailureLimit()) {
-      unsigned samples = 0;
-      constructRoadmap(ob::PlannerTerminationCondition([&] {
-        return ptc() || reachedFailureLimit() || ++samples > magic::kRoundSamples;
-      }));
+    for (;;) {
       if (haveSolution(startM_, goalM_, solution) || solution) {
         pdef_->addSolutionPath(solution, false, -1.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
       }
+      if (ptc || reachedFailureLimit()) return ob::PlannerStatus::TIMEOUT;
+      unsigned samples = 0;
+      constructRoadmap(ob::PlannerTerminationCondition([&] {
+        return ptc() || reachedFailureLimit() || ++samples > magic::kRoundSamples;
+      }));
     }
-    return ob::PlannerStatus::TIMEOUT;
   }
 };
 
