@@ -116,8 +116,8 @@ bool Pipeline::removeFailedEdge() {
   const planner::Trajectory& t = planning_->trajectory();
   const int k = tuning_.failedFrame;
   if (k < 0 || k >= static_cast<int>(t.frames.size())) return false;
-  planning_->avoid(t.frames[k]);
-  return planning_->removeEdgeOfSegment(planning_->rawSegmentAt(t.frames[k]));
+  const bool edge = planning_->removeEdgeOfSegment(planning_->rawSegmentAt(t.frames[k]));
+  return planning_->avoid(t.frames[k]) > 0 || edge;
 }
 
 bool Pipeline::run(const planner::StopFn& stop, const std::function<void(double)>& progress) {

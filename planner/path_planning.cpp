@@ -127,25 +127,35 @@ int PathPlanning::rawSegmentAt(const VecX& q) const {
   return best;
 }
 
-void PathPlanning::avoid(const VecX& q) {
+int PathPlanning::avoid(const VecX& q) {
   const Vec3 p = q.head<3>();
   const VecX start = toReducedVector(scene_, scene_.start), goal = toReducedVector(scene_, scene_.goal);
   if ((p - start.head<3>()).norm() < magic::kAvoidKeepClear || (p - goal.head<3>()).norm() < magic::kAvoidKeepClear)
-    return;
+    return 0;
   avoided_.push_back(p);
+  // The roadmap's own ways past it go too (the edges of every node there)...
+  Roadmap& rm = planner_->roadmap();
+  int removed = 0;
+  for (int n = 0; n < rm.numNodes(); ++n) {
+    if ((rm.node(n).q.head<3>() - p).norm() >= magic::kAvoidRadius) continue;
+    const std::vector<int> incident = rm.incident(n);
+    for (int e : incident) removed += rm.removeEdge(rm.edges()[e].a, rm.edges()[e].b);
+  }
+  // ...and from now on no new node or local path comes near it: a query connecting start and goal afresh would
+  // otherwise lay a new edge where the removed one was, and tuning would fail there again.
+  const ConfigurationFilter base = options_.configurationFilter;
+  const std::vector<Vec3> places = avoided_;
+  space_->setFilter([base, places](const VecX& c) {
+    for (const Vec3& at : places)
+      if ((c.head<3>() - at).norm() < magic::kAvoidRadius) return false;
+    return !base || base(c);
+  });
+  return removed;
 }
 
 bool PathPlanning::reguide() {
   reguidedFor_ = avoided_.size();
-  const ConfigurationFilter base = options_.configurationFilter;
-  const std::vector<Vec3> places = avoided_;
-  space_->setFilter([base, places](const VecX& q) {
-    for (const Vec3& p : places)
-      if ((q.head<3>() - p).norm() < magic::kAvoidRadius) return false;
-    return !base || base(q);
-  });
-  GuidePath g = findGuidePath(*space_);
-  space_->setFilter(base);
+  GuidePath g = findGuidePath(*space_);  // the space's filter keeps away from every marked place (avoid())
   if (!g.found) return false;
   guide_ = std::move(g);
   space_->setGuide(guide_.configurations);

@@ -49,10 +49,11 @@ public:
   /// computePath found before smoothing, whose waypoints are roadmap nodes). False when there is none.
   bool removeEdgeOfSegment(int segment);
   /// Failure recovery, second resort: marks where the object is in reduced configuration q as a place to keep
-  /// away from. When a query then finds no path on the roadmap, a new guide that keeps the object
-  /// magic::kAvoidRadius from every marked place (except near the start and the goal) seeds the roadmap, and the
-  /// query runs again: after the edges under a failure are gone, the roadmap may not know the other way round.
-  void avoid(const VecX& q);
+  /// away from (except near the start and the goal): the roadmap's edges at nodes within magic::kAvoidRadius of
+  /// it go, and no new node or local path comes that near. When a query then finds no path on the roadmap, a
+  /// new guide seeds it and the query runs again: the roadmap may not know the other way round. Returns the
+  /// number of edges removed.
+  int avoid(const VecX& q);
   /// The raw-path segment whose local path contains arc length `s` of the smoothed path (approximately: the
   /// segment nearest to that configuration).
   int rawSegmentAt(const VecX& q) const;

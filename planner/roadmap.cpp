@@ -37,18 +37,20 @@ int Roadmap::addEdge(int a, int b, double cost, bool directed) {
 }
 
 bool Roadmap::removeEdge(int a, int b) {
+  // Every edge between the two: a node pair can be joined twice (a guide's chain and a later connection, or one
+  // edge each way for forward-only walkers), and a search would take the other one straight back.
+  std::vector<int> found;
   for (int e : adjacency_.at(a)) {
-    RoadmapEdge& ed = edges_[e];
-    if ((ed.a == a && ed.b == b) || (ed.a == b && ed.b == a)) {
-      ed.removed = true;
-      auto drop = [&](int n) { std::erase(adjacency_[n], e); };
-      drop(a);
-      drop(b);
-      componentsStale_ = true;  // a removal can split a component
-      return true;
-    }
+    const RoadmapEdge& ed = edges_[e];
+    if ((ed.a == a && ed.b == b) || (ed.a == b && ed.b == a)) found.push_back(e);
   }
-  return false;
+  for (int e : found) {
+    edges_[e].removed = true;
+    std::erase(adjacency_[a], e);
+    std::erase(adjacency_[b], e);
+  }
+  if (!found.empty()) componentsStale_ = true;  // a removal can split a component
+  return !found.empty();
 }
 
 void Roadmap::rebuildComponents() const {

@@ -29,7 +29,7 @@ public:
   int addNode(const VecX& q, NodeKind kind);
   /// An edge a-b; `directed`: usable from a to b only.
   int addEdge(int a, int b, double cost, bool directed = false);
-  /// Removes the edge joining a and b (either direction); false when there is none.
+  /// Removes every edge joining a and b (either direction); false when there is none.
   bool removeEdge(int a, int b);
 
   int numNodes() const { return static_cast<int>(nodes_.size()); }

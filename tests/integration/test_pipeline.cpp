@@ -158,9 +158,7 @@ TEST(Pipeline, TuningFailureIsReportedWithItsFrame) {
   EXPECT_NE(failed["attempts"][0].get<std::string>().find("at frame"), std::string::npos) << failed["attempts"];
 }
 
-// Known gap: after the edges under the lintel go, the query learns on but does not find door B within its
-// budget (about 4 minutes here), even with the new guide that keeps away from the failure.
-TEST(Pipeline, DISABLED_TuningFailureRemovesTheEdgeAndReplans) {
+TEST(Pipeline, TuningFailureRemovesTheEdgeAndReplans) {
   const std::string dir = freshDir("pipe_low_door");
   const std::string scene = writeLowDoorScene(dir);
   // With retries, GLOBAL PLANNING removes the edges under the lintel and finds door B.
