@@ -34,6 +34,10 @@ void Pipeline::learn(const planner::StopFn& stop, const std::function<void(doubl
 bool Pipeline::plan(const planner::StopFn& stop) {
   if (stage_ == PipelineStage::None) learn(stop);
   if (!planning_->computePath(stop)) {
+    if (stop && stop()) {  // cancelled: the last path, animation and tuning stay
+      reason_ = "cancelled";
+      return false;
+    }
     reason_ = planning_->reason();
     stage_ = PipelineStage::Learned;
     return false;

@@ -41,7 +41,8 @@ public:
 
   /// Learns the roadmap (or loads it). progress in [0, 1].
   void learn(const planner::StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
-  /// COMPUTEPATH and SAMPLING. False with reason() when there is no path.
+  /// COMPUTEPATH and SAMPLING. False with reason() when there is no path; a cancelled search (stop) keeps the
+  /// last path, animation and tuning.
   bool plan(const planner::StopFn& stop = nullptr);
   /// SAMPLING again at another frame rate, keeping the path (the paper times each scene at two rates).
   bool resample(double fps);
