@@ -150,9 +150,15 @@ const CompositePath& ReducedSpace::cached(const VecX& a, const VecX& b) const {
   return *cache_;
 }
 
-double ReducedSpace::pathLength(const VecX& a, const VecX& b) const { return cached(a, b).length(); }
+double ReducedSpace::pathLength(const VecX& a, const VecX& b) const {
+  Timed timed(profile_.steerSeconds);
+  return cached(a, b).length();
+}
 
-VecX ReducedSpace::interpolate(const VecX& a, const VecX& b, double t) const { return cached(a, b).eval(t); }
+VecX ReducedSpace::interpolate(const VecX& a, const VecX& b, double t) const {
+  Timed timed(profile_.steerSeconds);
+  return cached(a, b).eval(t);
+}
 
 int ReducedSpace::resolutionSteps(double length, double step) const {
   if (!(step > 0)) step = scene_.parameters.collisionStep > 0 ? scene_.parameters.collisionStep : 0.02;

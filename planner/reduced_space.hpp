@@ -33,7 +33,7 @@ using ConfigurationFilter = std::function<bool(const VecX& reducedConfig)>;
 
 /// Where the validity time of a ReducedSpace goes, summed since construction or resetProfile(): how many
 /// configurations and local paths were looked at, and the wall time of steering (building composite paths and
-/// evaluating them), of the extra filter, and of collision queries. Reports and benchmarks print it.
+/// evaluating them, for edge costs too), of the extra filter, and of collision queries. Reports and benchmarks print it.
 struct ValidityProfile {
   std::uint64_t configurations = 0;      ///< isValid calls
   std::uint64_t motions = 0;             ///< checkMotion / checkMotionAt calls
@@ -119,7 +119,7 @@ private:
   std::vector<VecX> guide_;
   ConfigurationFilter filter_;
   std::uint64_t filterChecks_ = 0, filterRejections_ = 0;
-  ValidityProfile profile_;
+  mutable ValidityProfile profile_;  // pathLength and interpolate (const) time their steering too
   std::vector<PointSlot> pointCache_;
   std::vector<MotionSlot> motionCache_;
   std::uint64_t cacheRevision_ = 0;
