@@ -1325,12 +1325,14 @@ Scene buildFactory() {
   b.place("storage/workbench", 19.0, W - 0.6, -90, workbench(2.0));
   for (double y : {1.6, 2.5, 3.4}) b.place("storage/control_cabinet", 0.5, y, 0, controlCabinet());
 
-  // The slab (1.8 × 0.8 × 0.06 m): the mannequin holds one end from below, the robot grips the other end.
+  // The slab (1.8 × 0.8 × 0.06 m): the mannequin holds one end from below, the robot grips the other end. The
+  // robot stands 1.5 m from the slab's centre, mid-way in what its UR5 reaches with that grip (1.28 m to beyond
+  // 1.7 m): the local paths between two placements bring it 10 cm nearer or farther on the way.
   CarriedObject& o = s.object;
   o.name = "slab";
   o.shapes.push_back(P::box(Vec3(0.9, 0.4, 0.03)));
   const std::vector<Carrier> team = {{"worker", "mannequin", 1.75, Vec3(-1.24, 0, 0)},
-                                     {"robot", "mobile_manipulator", 0, Vec3(1.35, 0, kPi)}};
+                                     {"robot", "mobile_manipulator", 0, Vec3(1.5, 0, kPi)}};
   addCarriers(s, team);
   o.grasps.push_back(handUnder("worker", "left", Vec3(-0.82, 0.25, -0.03), 0));
   o.grasps.push_back(handUnder("worker", "right", Vec3(-0.82, -0.25, -0.03), 0));

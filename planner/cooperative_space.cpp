@@ -39,17 +39,17 @@ CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
     const Vec3 local = obj.inverse() * Vec3(b.x(), b.y(), 0);
     carriers_[c].relative = Vec3(local.x(), local.y(), wrapAngle(b.z() - yawOfPose(obj)));
   }
-  // Heights at which the object keeps every grasp within reach (tight for horizontal objects; for tilted ones
-  // the grasp offset's length bounds its height change).
+  // Heights at which the object keeps every grasp within reach (tight for horizontal objects; a tilted one can
+  // raise or lower a grasp by up to the grasp offset's length, so its object may sit that much lower or higher).
   zMin_ = -1e9;
   zMax_ = 1e9;
   for (const Carrier& car : carriers_)
     for (const Hold& h : car.holds) {
       const Vec3 g = s.object.grasps[h.grasp].frame.translation();
-      const double gz = sys.horizontal() ? g.z() : -g.norm();
-      const double gzHi = sys.horizontal() ? g.z() : g.norm();
-      zMin_ = std::max(zMin_, h.arm->shoulderInBase.z() - h.arm->maxReach - gz);
-      zMax_ = std::min(zMax_, h.arm->shoulderInBase.z() + h.arm->maxReach - gzHi);
+      const double gzLo = sys.horizontal() ? g.z() : -g.norm();  // the grasp's lowest height above the object
+      const double gzHi = sys.horizontal() ? g.z() : g.norm();   // and its highest
+      zMin_ = std::max(zMin_, h.arm->shoulderInBase.z() - h.arm->maxReach - gzHi);
+      zMax_ = std::min(zMax_, h.arm->shoulderInBase.z() + h.arm->maxReach - gzLo);
     }
   if (carriers_.empty() || s.object.grasps.empty()) zMin_ = 0, zMax_ = 2.5;
   // Non-rigid link between each pair of characters: their grasps are a fixed distance apart on the object, and

@@ -61,9 +61,8 @@ TEST(Pipeline, ColumnsAllStages) {
   expectVerified(out);
 }
 
-// Known gap (issue 4 notes): the factory's robot runs out of arm at a turn (closure error ~0.11 m on a few dozen
-// frames). Run it with --gtest_also_run_disabled_tests.
-TEST(Pipeline, DISABLED_FactoryAllStages) {
+// The paper's second scene (§6.2): a mannequin and a robot carry a slab through an industrial hall.
+TEST(Pipeline, FactoryAllStages) {
   const std::string out = freshDir("pipe_factory");
   expectTunedAndClosed(planAll(scenePath("factory"), 1, out));
   expectVerified(out);
