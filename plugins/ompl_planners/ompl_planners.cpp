@@ -27,6 +27,10 @@ namespace magic {
 /// A query gives up after this many collision checks per allowed query iteration (PlannerOptions::
 /// maxQueryIterations): OMPL's planners have no iteration count of their own, and checks are what costs.
 constexpr std::uint64_t kChecksPerQueryIteration = 50;
+/// ... or after this many samples per allowed iteration: configurations that the validity caches or the
+/// constraint tests reject cost no collision check, so checks alone might never run out (a query on columns ran
+/// for minutes).
+constexpr std::uint64_t kSamplesPerQueryIteration = 10;
 /// A goal is reached within this distance of the Space's metric (OMPL's goal threshold).
 constexpr double kGoalThreshold = 1e-9;
 /// PRM and SPARS: roadmap samples added between two looks for a solution (both in the solving thread).
@@ -153,10 +157,12 @@ public:
     p->setup();
     const std::uint64_t c0 = space_.collisionChecks();
     const std::uint64_t budget = magic::kChecksPerQueryIteration * std::max(1, options_.maxQueryIterations);
-    bool outOfBudget = false;
+    const std::uint64_t sampleBudget = magic::kSamplesPerQueryIteration * std::max(1, options_.maxQueryIterations);
+    bool outOfBudget = false, outOfSamples = false;
     const ob::PlannerTerminationCondition ptc([&] {
       if (space_.collisionChecks() - c0 > budget) outOfBudget = true;
-      return outOfBudget || (stop && stop());
+      if (adapter.samplesDrawn() > sampleBudget) outOfSamples = true;
+      return outOfBudget || outOfSamples || (stop && stop());
     });
     const ob::PlannerStatus status = p->solve(ptc);
     stats_.collisionChecks = space_.collisionChecks();
@@ -167,6 +173,8 @@ public:
       if (stop && stop()) r.reason = "stopped before start and goal were connected";
       else if (outOfBudget)
         r.reason = name() + " found no connection within " + std::to_string(budget) + " collision checks";
+      else if (outOfSamples)
+        r.reason = name() + " found no connection within " + std::to_string(sampleBudget) + " samples";
       else r.reason = name() + ": " + status.asString();
       return r;
     }

@@ -12,10 +12,12 @@ class Sampler final : public ob::StateSampler {
 public:
   explicit Sampler(const SpaceAdapter* s) : ob::StateSampler(s), s_(*s) {}
   void sampleUniform(ob::State* state) override {
+    s_.countSample();
     if (const VecX* q = s_.nextFirstSample()) s_.fromVec(*q, state);
     else s_.fromVec(s_.space().sample(s_.rng()), state);
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    s_.countSample();
     const VecX c = s_.toVec(near);
     const VecX q = s_.space().sample(s_.rng());
     const double d = s_.space().distance(c, q);

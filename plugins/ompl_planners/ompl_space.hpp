@@ -42,7 +42,10 @@ public:
     firstSamples_ = std::move(qs);
     nextFirst_ = 0;
   }
-  /// The next of those, or nullptr once they are used up.
+  /// Samples drawn so far (every kind): the planner's iterations, as Porter's planners count theirs.
+  std::uint64_t samplesDrawn() const { return samples_; }
+  void countSample() const { ++samples_; }
+  /// The next of those first samples, or nullptr once they are used up.
   const VecX* nextFirstSample() const {
     return nextFirst_ < firstSamples_.size() ? &firstSamples_[nextFirst_++] : nullptr;
   }
@@ -67,6 +70,7 @@ private:
   VecX lowSample_, highSample_;
   std::vector<VecX> firstSamples_;
   mutable std::size_t nextFirst_ = 0;
+  mutable std::uint64_t samples_ = 0;
 };
 
 /// Builds the space information (state space, validity checker, motion validator) of a Space. bothWays: a
