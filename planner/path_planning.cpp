@@ -74,9 +74,11 @@ bool PathPlanning::computePath(const StopFn& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const VecX start = toReducedVector(scene_, scene_.start);
   const VecX goal = toReducedVector(scene_, scene_.goal);
-  QueryResult r = planner_->query(start, goal, stop);
-  if (!r.success && reguidedFor_ < avoided_.size() && !(stop && stop()) && reguide())
-    r = planner_->query(start, goal, stop);
+  // After a failure took edges away, a new guide first: it re-lays a narrow passage the roadmap lost (or finds
+  // the way round a marked place) in a few hundred expansions, where the query would learn on for thousands of
+  // nodes.
+  if (changedSinceGuide_) reguide();
+  const QueryResult r = planner_->query(start, goal, stop);
   if (!r.success) {
     reason_ = r.reason;
     if (!space_->isValid(start)) reason_ += ": " + space_->whyInvalid(start);
@@ -132,7 +134,14 @@ int PathPlanning::avoid(const VecX& q) {
   const VecX start = toReducedVector(scene_, scene_.start), goal = toReducedVector(scene_, scene_.goal);
   if ((p - start.head<3>()).norm() < magic::kAvoidKeepClear || (p - goal.head<3>()).norm() < magic::kAvoidKeepClear)
     return 0;
+  // The first failure at a place only costs its edge: the next attempt may take the same way, and tuning draws
+  // other samples there. A second failure near it marks it.
+  bool again = false;
+  for (const Vec3& f : failures_) again = again || (f - p).norm() < magic::kAvoidRadius;
+  failures_.push_back(p);
+  if (!again) return 0;
   avoided_.push_back(p);
+  changedSinceGuide_ = true;
   // The roadmap's own ways past it go too (the edges of every node there)...
   Roadmap& rm = planner_->roadmap();
   int removed = 0;
@@ -154,7 +163,7 @@ int PathPlanning::avoid(const VecX& q) {
 }
 
 bool PathPlanning::reguide() {
-  reguidedFor_ = avoided_.size();
+  changedSinceGuide_ = false;
   GuidePath g = findGuidePath(*space_);  // the space's filter keeps away from every marked place (avoid())
   if (!g.found) return false;
   guide_ = std::move(g);
@@ -165,7 +174,9 @@ bool PathPlanning::reguide() {
 
 bool PathPlanning::removeEdgeOfSegment(int segment) {
   if (segment < 0 || segment + 1 >= static_cast<int>(rawNodes_.size())) return false;
-  return planner_->roadmap().removeEdge(rawNodes_[segment], rawNodes_[segment + 1]);
+  const bool removed = planner_->roadmap().removeEdge(rawNodes_[segment], rawNodes_[segment + 1]);
+  changedSinceGuide_ = changedSinceGuide_ || removed;
+  return removed;
 }
 
 }  // namespace porter::planner

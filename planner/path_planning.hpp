@@ -48,11 +48,12 @@ public:
   /// Failure recovery: removes the roadmap edge under local path `segment` of the raw path (the one
   /// computePath found before smoothing, whose waypoints are roadmap nodes). False when there is none.
   bool removeEdgeOfSegment(int segment);
-  /// Failure recovery, second resort: marks where the object is in reduced configuration q as a place to keep
-  /// away from (except near the start and the goal): the roadmap's edges at nodes within magic::kAvoidRadius of
-  /// it go, and no new node or local path comes that near. When a query then finds no path on the roadmap, a
-  /// new guide seeds it and the query runs again: the roadmap may not know the other way round. Returns the
-  /// number of edges removed.
+  /// Failure recovery, second resort: records where the object is in reduced configuration q when tuning failed
+  /// there. When it failed within magic::kAvoidRadius of there before, the place is marked to keep away from
+  /// (except near the start and the goal): the roadmap's edges at nodes that near go, and no new node or local
+  /// path comes that near. Returns the number of edges removed. When a query finds no path after an edge was
+  /// removed or a place marked, a new guide (keeping away from the marked places) seeds the roadmap and the query
+  /// runs again: the roadmap may not know the other way round, or have lost its one way through a door.
   int avoid(const VecX& q);
   /// The raw-path segment whose local path contains arc length `s` of the smoothed path (approximately: the
   /// segment nearest to that configuration).
@@ -90,8 +91,9 @@ private:
   std::string reason_;
   bool loaded_ = false;
   Rng smoothRng_;
-  std::vector<Vec3> avoided_;
-  std::size_t reguidedFor_ = 0;  // avoided_.size() when the guide was last recomputed
+  std::vector<Vec3> failures_;  // where tuning failed, in order
+  std::vector<Vec3> avoided_;   // places of a repeated failure: no way through them
+  bool changedSinceGuide_ = false;  // an edge removed or a place marked since the guide was last computed
   bool reguide();
 };
 
