@@ -1,8 +1,9 @@
 #pragma once
 // GENERATEANIMATION (§5.2, Algorithm 3): from the stage-I trajectory to the full configuration of every character
 // on every frame. Mannequins: the locomotion controller sets the locomotion and adaptability DOFs (§3.2.2);
-// robots: the base follows its Reeds–Shepp path. Every arm then closes its loop on the object by analytic IK
-// (§3.2.1): Tolani's 7-DOF arm for mannequins, the closed-form 6R arm for robots.
+// robots: the base follows its Reeds–Shepp path. Every arm then closes its loop on the object by IK
+// (§3.2.1): Tolani's 7-DOF arm for mannequins, the closed-form 6R arm for robots whose arm fits it,
+// a numerical IK for other arms (animation/ik/robot_ik).
 #include <string>
 #include <vector>
 
