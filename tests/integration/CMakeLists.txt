@@ -7,6 +7,7 @@ add_executable(porter_integration_tests
   test_stage_plan.cpp
   test_pipeline.cpp
   test_grasp_closure.cpp
+  test_blender_import.cpp
 )
 target_link_libraries(porter_integration_tests PRIVATE porter_animation GTest::gtest_main)
 target_compile_definitions(porter_integration_tests PRIVATE

@@ -71,8 +71,11 @@ TEST(GraspFeasibility, FewPosturesStandForTheWholeGait) {
   // posture of every clip at 16 phases with the real limits; and the margin refuses few that would close.
   for (const char* name : {"office", "living_room"}) {
     const Scene s = scene(name);
-    const GraspFeasibility f(s, library());
-    GraspFeasibilityOptions every;
+    // The arms only: the trunk and forearm tests use the postures' union, which grows with more postures.
+    GraspFeasibilityOptions arms;
+    arms.checkTrunk = arms.checkForearms = false;
+    const GraspFeasibility f(s, library(), arms);
+    GraspFeasibilityOptions every = arms;
     every.limitMargin = 0;
     every.postureTolerance = 0;
     every.phases = 16;
