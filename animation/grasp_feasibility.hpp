@@ -27,6 +27,9 @@ constexpr int kGraspPhases = 8;
 /// count as this many metres per radian, kGraspRotationWeight).
 constexpr double kGraspPostureTolerance = 0.05;
 constexpr double kGraspRotationWeight = 0.3;
+/// m: along a local path the pipeline asks the test every this far (its limits' margin covers the postures in
+/// between), where collisions are checked at the scene's step.
+constexpr double kGraspFilterStep = 0.1;
 /// m: the capsule over a grasping mannequin's hand and forearm end that must stay off the environment.
 constexpr double kForearmLength = 0.15;
 constexpr double kForearmRadius = 0.05;

@@ -18,6 +18,7 @@ Pipeline::Pipeline(const Scene& scene, PipelineOptions options) : scene_(scene),
   if (options_.graspFeasibility && !options_.planning.configurationFilter) {
     library_ = loadLibrary(options_.motions);
     options_.planning.configurationFilter = makeGraspFeasibilityFilter(scene_, library_);
+    if (options_.planning.filterStep == 0) options_.planning.filterStep = magic::kGraspFilterStep;
   }
   planning_ = std::make_unique<planner::PathPlanning>(scene_, options_.planning);
 }

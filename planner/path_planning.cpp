@@ -38,6 +38,7 @@ PathPlanning::PathPlanning(const Scene& scene, PathPlanningOptions options)
   plannerName_ = options_.planner.empty() ? scene.parameters.planner : options_.planner;
   space_ = std::make_unique<ReducedSpace>(scene);
   space_->setFilter(options_.configurationFilter);
+  space_->setFilterStep(options_.filterStep);
   planner_ = makePlanner(plannerName_, *space_, seed_, options_.plannerOptions);
   // The smoothing stream is split from the seed so that learning and smoothing don't disturb each other.
   smoothRng_ = Rng(seed_ ^ 0x5DEECE66Dull);

@@ -27,6 +27,8 @@ struct PathPlanningOptions {
   PlannerOptions plannerOptions = defaultPlannerOptions();
   /// Extra validity test of every configuration (ReducedSpace::setFilter); empty: none.
   ConfigurationFilter configurationFilter;
+  /// Metres between the points of a local path the filter is asked at (ReducedSpace::setFilterStep); 0: all.
+  double filterStep = 0;
   static PlannerOptions defaultPlannerOptions();
 };
 

@@ -114,7 +114,7 @@ bool ReducedSpace::isValid(const VecX& q) {
   return configurationValid(q);
 }
 
-bool ReducedSpace::configurationValid(const VecX& q) {
+bool ReducedSpace::configurationValid(const VecX& q, bool withFilter) {
   if (!sys_.withinBounds(q) || !coop_.satisfied(q)) {  // cheap geometry before any collision query
     ++profile_.constraintRejections;
     return false;
@@ -124,15 +124,18 @@ bool ReducedSpace::configurationValid(const VecX& q) {
   PointSlot& slot = pointCache_[h & ((std::size_t(1) << magic::kPointCacheBits) - 1)];
   if (slot.hash == h && sameBits(slot.q, q)) {
     ++profile_.pointCacheHits;
-    return slot.valid;
+    if (!slot.collisionFree || !withFilter) return slot.collisionFree;
+    if (!slot.filterKnown) slot.filterOk = passesFilter(q), slot.filterKnown = true;
+    return slot.filterOk;
   }
   // Collisions before the filter: a collision query costs a few microseconds and rejects a third of the
   // configurations the searches look at; the filter's arm IK costs 10-30 and rejects few (report.json profile).
-  const bool valid = collisionFree(q) && passesFilter(q);
   slot.hash = h;
   slot.q = q;
-  slot.valid = valid;
-  return valid;
+  slot.collisionFree = collisionFree(q);
+  slot.filterKnown = slot.collisionFree && withFilter;
+  slot.filterOk = slot.filterKnown && passesFilter(q);
+  return slot.collisionFree && (!withFilter || slot.filterOk);
 }
 
 std::string ReducedSpace::whyInvalid(const VecX& q) {
@@ -199,6 +202,9 @@ bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
   const CompositePath& path = *built;
   if (path.tooSharpForMannequins()) return false;
   const int n = resolutionSteps(path.length(), step);
+  // The filter at every filterStride-th point only (setFilterStep).
+  const int filterStride =
+      filterStep_ > 0 ? std::max(1, static_cast<int>(std::floor(filterStep_ * n / std::max(path.length(), 1e-12)))) : 1;
   // Check the interior points coarse to fine (bisection order): a blocked path is found after few checks.
   for (int stride = 1 << static_cast<int>(std::ceil(std::log2(std::max(2, n)))); stride >= 1; stride /= 2)
     for (int i = stride; i < n; i += stride) {
@@ -209,7 +215,7 @@ bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
         q = path.eval(static_cast<double>(i) / n);
       }
       ++profile_.motionPoints;
-      if (!configurationValid(q)) return false;
+      if (!configurationValid(q, i % filterStride == 0)) return false;
     }
   return true;
 }

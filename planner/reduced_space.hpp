@@ -75,6 +75,14 @@ public:
     clearCaches();
   }
   bool hasFilter() const { return static_cast<bool>(filter_); }
+  /// Along a local path the filter is asked at points this far apart (metres of the path; 0: at every point
+  /// the collision check looks at). Its ends are nodes, asked already. Stage II's grasp filter changes slowly
+  /// along a path and costs ten times a collision query.
+  void setFilterStep(double metres) {
+    filterStep_ = metres;
+    clearCaches();
+  }
+  double filterStep() const { return filterStep_; }
   /// Configurations the filter was asked about, and how many it refused.
   std::uint64_t filterChecks() const { return filterChecks_; }
   std::uint64_t filterRejections() const { return filterRejections_; }
@@ -93,7 +101,8 @@ private:
   struct PointSlot {
     std::uint64_t hash = 0;
     VecX q;
-    bool valid = false;
+    bool collisionFree = false;             ///< bounds, constraints and collisions
+    bool filterKnown = false, filterOk = false;
   };
   struct MotionSlot {
     std::uint64_t hash = 0;
@@ -104,7 +113,7 @@ private:
   void clearCaches();
   void syncCaches();
   /// Bounds, cooperative constraints, collisions then the filter (the cheapest test that rejects most first).
-  bool configurationValid(const VecX& q);
+  bool configurationValid(const VecX& q, bool withFilter = true);
   bool collisionFree(const VecX& q);
   bool collisionFreeUntimed(const VecX& q);
   bool motionValid(const VecX& a, const VecX& b, double step);
@@ -118,6 +127,7 @@ private:
   mutable std::optional<CompositePath> cache_;
   std::vector<VecX> guide_;
   ConfigurationFilter filter_;
+  double filterStep_ = 0;
   std::uint64_t filterChecks_ = 0, filterRejections_ = 0;
   mutable ValidityProfile profile_;  // pathLength and interpolate (const) time their steering too
   std::vector<PointSlot> pointCache_;

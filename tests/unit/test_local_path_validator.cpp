@@ -4,6 +4,7 @@
 // path that the plain validator rejects at one of its sample points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/paths.hpp"
@@ -40,15 +41,17 @@ bool plainValid(ReducedSpace& space, const VecX& q, bool filtered) {
   return true;
 }
 
-/// The step-sampling validator: every interior sample point at the given step (0: the scene's).
-bool plainMotion(ReducedSpace& space, const VecX& a, const VecX& b, double step, bool filtered) {
+/// The step-sampling validator: every interior sample point at the given step (0: the scene's), the filter at
+/// the points filterStep metres apart (0: at every one).
+bool plainMotion(ReducedSpace& space, const VecX& a, const VecX& b, double step, bool filtered, double filterStep) {
   const ReducedSystem& sys = space.system();
   if (!sys.forwardFeasible(a, b)) return false;
   const CompositePath path = sys.steer(a, b);
   if (path.tooSharpForMannequins()) return false;
   const int n = space.resolutionSteps(path.length(), step);
+  const int stride = filterStep > 0 ? std::max(1, static_cast<int>(std::floor(filterStep * n / path.length()))) : 1;
   for (int i = 1; i < n; ++i)
-    if (!plainValid(space, path.eval(static_cast<double>(i) / n), filtered)) return false;
+    if (!plainValid(space, path.eval(static_cast<double>(i) / n), filtered && i % stride == 0)) return false;
   return true;
 }
 
@@ -75,9 +78,13 @@ TEST_P(Validator, NoFalseAcceptsOnRandomLocalPaths) {
   ReducedSpace space(s);
   Rng rng(11);
   int accepted = 0, rejected = 0, pairs = 0;
-  for (bool filtered : {false, true}) {
+  // No filter; the filter at every point; the filter every 0.1 m (as the pipeline asks its grasp filter).
+  for (int mode = 0; mode < 3; ++mode) {
+    const bool filtered = mode > 0;
+    const double filterStep = mode == 2 ? 0.1 : 0.0;
     space.setFilter(filtered ? ConfigurationFilter(stripes) : ConfigurationFilter());
-    for (int tries = 0; tries < 8000 && pairs < (filtered ? 240 : 120); ++tries) {
+    space.setFilterStep(filterStep);
+    for (int tries = 0; tries < 8000 && pairs < 120 * (mode + 1); ++tries) {
       const VecX a = space.sample(rng);
       if (!plainValid(space, a, filtered)) continue;
       // Short steps of the rigid group (as the guide search takes) and edges to another sample (as the roadmap
@@ -86,10 +93,11 @@ TEST_P(Validator, NoFalseAcceptsOnRandomLocalPaths) {
       if (!plainValid(space, b, filtered)) continue;
       ++pairs;
       for (double step : {0.0, 0.1}) {
-        const bool plain = plainMotion(space, a, b, step, filtered);
+        const bool plain = plainMotion(space, a, b, step, filtered, filterStep);
         const bool fast = space.checkMotionAt(a, b, step);
         // Never a false accept; and no false reject either (the validator decides as the plain one does).
-        ASSERT_EQ(fast, plain) << GetParam() << (filtered ? " filtered" : "") << " step " << step << " pair " << pairs;
+        ASSERT_EQ(fast, plain) << GetParam() << (filtered ? " filtered" : "") << " filter step " << filterStep << " step "
+                              << step << " pair " << pairs;
         EXPECT_EQ(space.checkMotionAt(a, b, step), plain) << "the cached answer differs";
         (plain ? accepted : rejected) += 1;
       }
@@ -101,7 +109,7 @@ TEST_P(Validator, NoFalseAcceptsOnRandomLocalPaths) {
       }
     }
   }
-  EXPECT_GE(pairs, 150) << "too few valid pairs to compare";
+  EXPECT_GE(pairs, 200) << "too few valid pairs to compare";
   EXPECT_GT(accepted, 10);
   EXPECT_GT(rejected, 10);
   EXPECT_GT(space.profile().pointCacheHits, 0u);
