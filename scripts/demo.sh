@@ -16,7 +16,7 @@ if [ -n "${DISPLAY:-}" ] && [ -x build/gui/porter-studio ]; then
 fi
 if [ -x build/gui/porter-studio ] && command -v xvfb-run >/dev/null 2>&1; then
   xvfb-run -a -s "-screen 0 1400x900x24" ./build/gui/porter-studio "$scene" --run --window \
-    --screenshot "$out/studio.png" --size 900x640 --quit 2>/dev/null || true
+    --screenshot "$out/studio.png" --size 1280x968 --quit 2>/dev/null || true
 fi
 echo "no display; outputs:"
 ls -1 "$out"/* | sed "s/^/  /"
