@@ -86,7 +86,7 @@ struct GraspFeasibility::Check {
 // With them, capsules over the end of each mannequin's forearm, fixed in the object's frame and pointing from the
 // grasp to the shoulder as the start places it: the hands are as wide as what they hold, and a path that
 // grazes a door jamb with the object leaves no room for them (stage III can't pull a hand off its grasp).
-struct GraspFeasibility::Trunks {
+struct GraspFeasibility::Clearance {
   CollisionWorld world;
   GroupId object = -1, forearms = -1;
   std::vector<std::pair<int, GroupId>> trunks;  // (character, group)
@@ -173,11 +173,13 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
     checks_.push_back(std::move(check));
   }
   if (options.checkTrunk || !forearms.empty()) {
-    trunks_ = std::make_unique<Trunks>();
-    for (const EnvironmentItem& it : scene.environment) trunks_->world.addStatic(*it.mesh, it.pose, it.name);
-    trunks_->world.finalize();
-    trunks_->object = trunks_->world.addGroup(scene.object.collisionShapes, "object");
-    if (!forearms.empty()) trunks_->forearms = trunks_->world.addGroup(forearms, "forearms");
+    clearance_ = std::make_unique<Clearance>();
+    if (!forearms.empty()) {  // only the forearms meet the environment here
+      for (const EnvironmentItem& it : scene.environment) clearance_->world.addStatic(*it.mesh, it.pose, it.name);
+      clearance_->forearms = clearance_->world.addGroup(forearms, "forearms");
+    }
+    clearance_->world.finalize();
+    clearance_->object = clearance_->world.addGroup(scene.object.collisionShapes, "object");
   }
   if (options.checkTrunk) {
     for (std::size_t c = 0; c < scene.characters.size(); ++c) {
@@ -195,32 +197,26 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
           }
         }
       }
-      trunks_->trunks.push_back({static_cast<int>(c), trunks_->world.addGroup(shapes, scene.characters[c].name)});
+      clearance_->trunks.push_back({static_cast<int>(c), clearance_->world.addGroup(shapes, scene.characters[c].name)});
     }
   }
 }
 
 GraspFeasibility::~GraspFeasibility() = default;
 
-bool GraspFeasibility::trunkClear(const Pose& object, const VecX& q) const {
-  if (!trunks_) return true;
-  std::lock_guard<std::mutex> lock(trunks_->mutex);
-  if (trunks_->forearms >= 0) {
-    trunks_->world.setPose(trunks_->forearms, object);
-    if (trunks_->world.collidesWithEnvironment(trunks_->forearms)) return false;
+bool GraspFeasibility::clearOfBodies(const Pose& object, const VecX& q) const {
+  if (!clearance_) return true;
+  std::lock_guard<std::mutex> lock(clearance_->mutex);
+  if (clearance_->forearms >= 0) {
+    clearance_->world.setPose(clearance_->forearms, object);
+    if (clearance_->world.collidesWithEnvironment(clearance_->forearms)) return false;
   }
-  trunks_->world.setPose(trunks_->object, object);
-  for (const auto& [c, g] : trunks_->trunks) {
-    trunks_->world.setPose(g, basePose(q.segment<3>(objectDofs_ + 3 * c)));
-    if (trunks_->world.collides(g, trunks_->object)) return false;
+  clearance_->world.setPose(clearance_->object, object);
+  for (const auto& [c, g] : clearance_->trunks) {
+    clearance_->world.setPose(g, basePose(q.segment<3>(objectDofs_ + 3 * c)));
+    if (clearance_->world.collides(g, clearance_->object)) return false;
   }
   return true;
-}
-
-std::uint64_t GraspFeasibility::collisionChecks() const {
-  if (!trunks_) return 0;
-  std::lock_guard<std::mutex> lock(trunks_->mutex);
-  return trunks_->world.checkCount();
 }
 
 int GraspFeasibility::postures(int grasp) const {
@@ -256,7 +252,7 @@ int GraspFeasibility::failures(const VecX& q, bool firstOnly) const {
                 std::to_string(dofs_));
   const Pose object = objectOf(q, horizontal_);
   int n = 0;
-  if (!trunkClear(object, q)) {
+  if (!clearOfBodies(object, q)) {
     if (firstOnly) return 1;
     ++n;
   }

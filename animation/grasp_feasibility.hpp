@@ -8,7 +8,6 @@
 // margin so that the blended postures in between close too. Like GENERATEANIMATION, a posture may lift the
 // clavicle (shrugOf) when the arm alone falls short.
 // It is installed into the planner through planner::ConfigurationFilter; the planner knows nothing of arms.
-#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -65,17 +64,15 @@ public:
   int failures(const VecX& reduced) const;
   /// Postures kept for grasp g (robots: 1 when checked; 0 when not, or when the analytic IK doesn't fit the arm).
   int postures(int grasp) const;
-  /// Collision queries of the trunk test so far.
-  std::uint64_t collisionChecks() const;
 
 private:
   struct Check;
-  struct Trunks;
+  struct Clearance;
   bool closes(const Check& c, const Pose& object, const Vec3& base, int posture) const;
-  bool trunkClear(const Pose& object, const VecX& reduced) const;
+  bool clearOfBodies(const Pose& object, const VecX& reduced) const;
   int failures(const VecX& reduced, bool firstOnly) const;
   std::vector<std::unique_ptr<Check>> checks_;  // one per grasp, in scene.object.grasps order
-  std::unique_ptr<Trunks> trunks_;
+  std::unique_ptr<Clearance> clearance_;
   int objectDofs_ = 4, dofs_ = 0;
   bool horizontal_ = true;
 };
