@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <unordered_map>
 
 #include "animation/generate_animation.hpp"
 #include "animation/ik/human_arm_ik.hpp"
@@ -90,7 +91,26 @@ struct GraspFeasibility::Clearance {
   CollisionWorld world;
   GroupId object = -1, forearms = -1;
   std::vector<std::pair<int, GroupId>> trunks;  // (character, group)
-  std::mutex mutex;  // the world's poses are shared state; operator() is called from the planner's threads
+};
+
+// Answers by rounded placement, per character. operator() is called from the planner's threads: the mutex
+// guards this and the clearance world's poses.
+struct GraspFeasibility::Memory {
+  struct Key {
+    int character;
+    std::array<std::int64_t, 6> at;
+    bool operator==(const Key& o) const { return character == o.character && at == o.at; }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint64_t>(k.character);
+      for (std::int64_t v : k.at) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  std::mutex mutex;
+  std::unordered_map<Key, bool, Hash> ok;
+  std::uint64_t hits = 0, misses = 0;
 };
 
 GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& library,
@@ -200,23 +220,22 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
       clearance_->trunks.push_back({static_cast<int>(c), clearance_->world.addGroup(shapes, scene.characters[c].name)});
     }
   }
+  for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
+    bool used = false;
+    for (int g = 0; g < static_cast<int>(checks_.size()); ++g) used = used || (checks_[g]->character == c && postures(g) > 0);
+    if (clearance_)
+      for (const auto& [tc, group] : clearance_->trunks) used = used || tc == c;
+    if (used) characters_.push_back(c);
+  }
+  memory_ = std::make_unique<Memory>();
 }
 
 GraspFeasibility::~GraspFeasibility() = default;
 
-bool GraspFeasibility::clearOfBodies(const Pose& object, const VecX& q) const {
-  if (!clearance_) return true;
-  std::lock_guard<std::mutex> lock(clearance_->mutex);
-  if (clearance_->forearms >= 0) {
-    clearance_->world.setPose(clearance_->forearms, object);
-    if (clearance_->world.collidesWithEnvironment(clearance_->forearms)) return false;
-  }
-  clearance_->world.setPose(clearance_->object, object);
-  for (const auto& [c, g] : clearance_->trunks) {
-    clearance_->world.setPose(g, basePose(q.segment<3>(objectDofs_ + 3 * c)));
-    if (clearance_->world.collides(g, clearance_->object)) return false;
-  }
-  return true;
+bool GraspFeasibility::forearmsClear(const Pose& object) const {
+  if (!clearance_ || clearance_->forearms < 0) return true;
+  clearance_->world.setPose(clearance_->forearms, object);
+  return !clearance_->world.collidesWithEnvironment(clearance_->forearms);
 }
 
 int GraspFeasibility::postures(int grasp) const {
@@ -224,8 +243,8 @@ int GraspFeasibility::postures(int grasp) const {
   return c.human ? static_cast<int>(c.shoulders.size()) : c.robot ? 1 : 0;
 }
 
-bool GraspFeasibility::closes(const Check& c, const Pose& object, const Vec3& base, int posture) const {
-  const Pose target = basePose(base).inverse() * object * c.grasp;  // in the planar base frame
+bool GraspFeasibility::closes(const Check& c, const Pose& relative, int posture) const {
+  const Pose target = relative * c.grasp;  // in the planar base frame
   if (c.robot) return !c.robot->solveAll(c.armBase, target, c.near).empty();
   return c.human->reachable(c.shoulders[posture], target) || c.human->reachable(c.shrugged[posture], target);
 }
@@ -246,23 +265,91 @@ bool GraspFeasibility::operator()(const VecX& q) const { return failures(q, true
 
 int GraspFeasibility::failures(const VecX& q) const { return failures(q, false); }
 
+Pose GraspFeasibility::placement(const Pose& object, const Vec3& base, std::array<std::int64_t, 6>& key) const {
+  const Pose rel = basePose(base).inverse() * object;
+  const double r = magic::kGraspPlacementResolution;
+  auto round = [r](double v, std::int64_t& k) {
+    k = std::llround(v / r);
+    return static_cast<double>(k) * r;
+  };
+  Pose out = Pose::Identity();
+  for (int i = 0; i < 3; ++i) out.translation()[i] = round(rel.translation()[i], key[i]);
+  if (horizontal_) {  // the object turns about z only, the base too
+    const double yaw = round(std::atan2(rel.linear()(1, 0), rel.linear()(0, 0)), key[3]);
+    key[4] = key[5] = 0;
+    out.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  } else {
+    const Vec3 zyx = rel.linear().eulerAngles(2, 1, 0);
+    const double z = round(zyx[0], key[3]), y = round(zyx[1], key[4]), x = round(zyx[2], key[5]);
+    out.linear() = (Eigen::AngleAxisd(z, Vec3::UnitZ()) * Eigen::AngleAxisd(y, Vec3::UnitY()) *
+                    Eigen::AngleAxisd(x, Vec3::UnitX()))
+                       .toRotationMatrix();
+  }
+  return out;
+}
+
+int GraspFeasibility::characterFailures(int c, const Pose& relative, bool firstOnly) const {
+  int n = 0;
+  if (clearance_)
+    for (const auto& [tc, group] : clearance_->trunks) {
+      if (tc != c) continue;
+      clearance_->world.setPose(group, Pose::Identity());
+      clearance_->world.setPose(clearance_->object, relative);
+      if (clearance_->world.collides(group, clearance_->object)) {
+        if (firstOnly) return 1;
+        ++n;
+      }
+    }
+  for (int g = 0; g < static_cast<int>(checks_.size()); ++g) {
+    if (checks_[g]->character != c) continue;
+    for (int p = 0; p < postures(g); ++p) {
+      if (closes(*checks_[g], relative, p)) continue;
+      if (firstOnly) return 1;
+      ++n;
+    }
+  }
+  return n;
+}
+
+std::uint64_t GraspFeasibility::placementHits() const {
+  std::lock_guard<std::mutex> lock(memory_->mutex);
+  return memory_->hits;
+}
+
+std::uint64_t GraspFeasibility::placementMisses() const {
+  std::lock_guard<std::mutex> lock(memory_->mutex);
+  return memory_->misses;
+}
+
 int GraspFeasibility::failures(const VecX& q, bool firstOnly) const {
   if (q.size() != dofs_)
     throw Error("GraspFeasibility: configuration of size " + std::to_string(q.size()) + ", expected " +
                 std::to_string(dofs_));
   const Pose object = objectOf(q, horizontal_);
+  std::lock_guard<std::mutex> lock(memory_->mutex);
   int n = 0;
-  if (!clearOfBodies(object, q)) {
+  // The forearms meet the environment: that depends on where the object is in the world, so it isn't
+  // remembered (one collision query, cheaper than the arms' IK).
+  if (!forearmsClear(object)) {
     if (firstOnly) return 1;
     ++n;
   }
-  for (int g = 0; g < static_cast<int>(checks_.size()); ++g) {
-    const Vec3 base = q.segment<3>(objectDofs_ + 3 * checks_[g]->character);
-    for (int p = 0; p < postures(g); ++p) {
-      if (closes(*checks_[g], object, base, p)) continue;
-      if (firstOnly) return 1;
-      ++n;
+  for (int c : characters_) {
+    Memory::Key key{c, {}};
+    const Pose rel = placement(object, q.segment<3>(objectDofs_ + 3 * c), key.at);
+    if (!firstOnly) {
+      n += characterFailures(c, rel, false);
+      continue;
     }
+    if (memory_->ok.size() >= magic::kGraspPlacementMemory) memory_->ok.clear();
+    const auto [it, fresh] = memory_->ok.try_emplace(key, false);
+    if (fresh) {
+      ++memory_->misses;
+      it->second = characterFailures(c, rel, true) == 0;
+    } else {
+      ++memory_->hits;
+    }
+    if (!it->second) return 1;
   }
   return n;
 }

@@ -8,6 +8,8 @@
 // margin so that the blended postures in between close too. Like GENERATEANIMATION, a posture may lift the
 // clavicle (shrugOf) when the arm alone falls short.
 // It is installed into the planner through planner::ConfigurationFilter; the planner knows nothing of arms.
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -32,6 +34,13 @@ constexpr double kGraspFilterStep = 0.1;
 /// m: the capsule over a grasping mannequin's hand and forearm end that must stay off the environment.
 constexpr double kForearmLength = 0.15;
 constexpr double kForearmRadius = 0.05;
+/// The arms' and trunk's part of the test depends only on where the object is relative to each character's
+/// base; it is answered at that placement rounded to this (m, and rad for its angles), and remembered. A
+/// millimetre at the hand is some 2 mrad of arm, well within kGraspLimitMargin. Stage I's lattice guide moves
+/// the group rigidly, so most of its configurations repeat a placement already answered.
+constexpr double kGraspPlacementResolution = 1e-3;
+/// Remembered placements before the memory starts afresh (about 40 bytes each).
+constexpr std::size_t kGraspPlacementMemory = std::size_t(1) << 21;
 }  // namespace magic
 
 struct GraspFeasibilityOptions {
@@ -59,20 +68,32 @@ public:
   /// True when every grasp closes by IK from every kept posture of its character (reduced configuration of
   /// the scene, size reducedDofs(scene)). Thread-safe.
   bool operator()(const VecX& reduced) const;
-  /// Number of (grasp, posture) pairs that fail, plus one when the object meets a trunk; 0 exactly when
-  /// operator() is true.
+  /// Number of (grasp, posture) pairs that fail, plus one when the object meets a trunk or a forearm the
+  /// environment; 0 exactly when operator() is true.
   int failures(const VecX& reduced) const;
   /// Postures kept for grasp g (robots: 1 when checked; 0 when not, or when the analytic IK doesn't fit the arm).
   int postures(int grasp) const;
 
+  /// Placements answered from memory, and placements computed, since construction.
+  std::uint64_t placementHits() const;
+  std::uint64_t placementMisses() const;
+
 private:
   struct Check;
   struct Clearance;
-  bool closes(const Check& c, const Pose& object, const Vec3& base, int posture) const;
-  bool clearOfBodies(const Pose& object, const VecX& reduced) const;
+  struct Memory;
+  /// The object's pose in character c's planar base frame, rounded (kGraspPlacementResolution); key: the
+  /// rounded coordinates.
+  Pose placement(const Pose& object, const Vec3& base, std::array<std::int64_t, 6>& key) const;
+  bool closes(const Check& c, const Pose& relative, int posture) const;
+  bool forearmsClear(const Pose& object) const;
+  /// Failures of character c's grasps and trunk with the object at `relative` in its base frame.
+  int characterFailures(int c, const Pose& relative, bool firstOnly) const;
   int failures(const VecX& reduced, bool firstOnly) const;
   std::vector<std::unique_ptr<Check>> checks_;  // one per grasp, in scene.object.grasps order
   std::unique_ptr<Clearance> clearance_;
+  std::unique_ptr<Memory> memory_;
+  std::vector<int> characters_;  // characters with a grasp check or a trunk, in order
   int objectDofs_ = 4, dofs_ = 0;
   bool horizontal_ = true;
 };

@@ -47,13 +47,15 @@ VecX Path::at(const Space& space, double s) const {
 
 Path shortcut(Space& space, const Path& path, Rng& rng, int iterations) {
   Path p = path;
+  std::vector<double> lengths = segmentLengths(space, p.waypoints);  // kept in step with p's waypoints
   for (int it = 0; it < iterations && p.waypoints.size() > 2; ++it) {
-    const double L = p.length(space);
+    double L = 0;
+    for (double l : lengths) L += l;
     double s1 = rng.uniform(0, L), s2 = rng.uniform(0, L);
     if (s1 > s2) std::swap(s1, s2);
     if (s2 - s1 < 1e-6 * L) continue;
-    const auto [i, ti] = locate(space, p.waypoints, s1);
-    const auto [j, tj] = locate(space, p.waypoints, s2);
+    const auto [i, ti] = locate(lengths, s1);
+    const auto [j, tj] = locate(lengths, s2);
     if (i == j) continue;  // a single local path can't be shortened by itself
     const VecX a = space.interpolate(p.waypoints[i], p.waypoints[i + 1], ti);
     const VecX b = space.interpolate(p.waypoints[j], p.waypoints[j + 1], tj);
@@ -62,13 +64,9 @@ Path shortcut(Space& space, const Path& path, Rng& rng, int iterations) {
     const VecX& ei = p.waypoints[i];
     const VecX& ej1 = p.waypoints[j + 1];
     double oldLen = 0;
-    {
-      Path old;
-      old.waypoints.assign(p.waypoints.begin() + i, p.waypoints.begin() + j + 2);
-      oldLen = old.length(space);
-    }
-    const double newLen = space.pathLength(ei, a) + space.pathLength(a, b) + space.pathLength(b, ej1);
-    if (newLen >= oldLen - 1e-9) continue;
+    for (int k = i; k <= j; ++k) oldLen += lengths[k];
+    const double la = space.pathLength(ei, a), lab = space.pathLength(a, b), lb = space.pathLength(b, ej1);
+    if (la + lab + lb >= oldLen - 1e-9) continue;
     if (!space.isValid(a) || !space.isValid(b)) continue;
     if (!space.checkMotion(ei, a) || !space.checkMotion(a, b) || !space.checkMotion(b, ej1)) continue;
     std::vector<VecX> w(p.waypoints.begin(), p.waypoints.begin() + i + 1);
@@ -76,6 +74,10 @@ Path shortcut(Space& space, const Path& path, Rng& rng, int iterations) {
     w.push_back(b);
     w.insert(w.end(), p.waypoints.begin() + j + 1, p.waypoints.end());
     p.waypoints = std::move(w);
+    std::vector<double> l(lengths.begin(), lengths.begin() + i);
+    l.insert(l.end(), {la, lab, lb});
+    l.insert(l.end(), lengths.begin() + j + 1, lengths.end());
+    lengths = std::move(l);
   }
   return p;
 }

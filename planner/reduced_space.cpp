@@ -149,8 +149,14 @@ std::string ReducedSpace::whyInvalid(const VecX& q) {
 }
 
 const CompositePath& ReducedSpace::cached(const VecX& a, const VecX& b) const {
-  if (!cache_ || cache_->start() != a || cache_->end() != b) cache_.emplace(sys_, a, b);
-  return *cache_;
+  if (paths_.empty()) paths_.resize(std::size_t(1) << magic::kPathCacheBits);
+  const std::uint64_t h = hashBits(b, hashBits(a));
+  PathSlot& slot = paths_[h & ((std::size_t(1) << magic::kPathCacheBits) - 1)];
+  if (slot.hash != h || !slot.path || !sameBits(slot.path->start(), a) || !sameBits(slot.path->end(), b)) {
+    slot.path.emplace(sys_, a, b);
+    slot.hash = h;
+  }
+  return *slot.path;
 }
 
 double ReducedSpace::pathLength(const VecX& a, const VecX& b) const {

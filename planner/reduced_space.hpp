@@ -23,6 +23,7 @@ constexpr double kGuideYawSpread = 0.15;
 /// checks a step lazily then at full resolution, and the roadmap checks the guide's steps again.
 constexpr int kPointCacheBits = 15;
 constexpr int kMotionCacheBits = 13;
+constexpr int kPathCacheBits = 8;
 }  // namespace magic
 
 /// An extra validity test of a reduced configuration, applied after the cooperative constraints and before any
@@ -124,7 +125,13 @@ private:
   ReducedSystem sys_;
   CooperativeSpace coop_;
   std::unique_ptr<CollisionWorld> world_;
-  mutable std::optional<CompositePath> cache_;
+  /// Composite paths built lately, by (start, end): smoothing and the planners ask lengths and points of the
+  /// same local paths again and again, and building one (a Bezier's arc-length table) costs microseconds.
+  struct PathSlot {
+    std::uint64_t hash = 0;
+    std::optional<CompositePath> path;
+  };
+  mutable std::vector<PathSlot> paths_;
   std::vector<VecX> guide_;
   ConfigurationFilter filter_;
   double filterStep_ = 0;

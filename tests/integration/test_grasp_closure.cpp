@@ -101,6 +101,46 @@ TEST(GraspFeasibility, FewPosturesStandForTheWholeGait) {
   }
 }
 
+TEST(GraspFeasibility, AnswersByPlacementRelativeToEachCharacter) {
+  // The arms and trunk don't know where in the world the group stands: a rigid move of the whole group (the
+  // lattice guide's steps) gets the answer of the placement already asked, from memory.
+  const Scene s = scene("columns");
+  GraspFeasibilityOptions noEnvironment;
+  noEnvironment.checkForearms = false;  // the forearms meet the environment, which does depend on where
+  const GraspFeasibility f(s, library(), noEnvironment), fresh(s, library(), noEnvironment);
+  ReducedSpace space(s);
+  const ReducedSystem& sys = space.system();
+  Rng rng(11);
+  int accepted = 0, asked = 0;
+  for (int i = 0; i < 300; ++i) {
+    const VecX q = space.sample(rng);
+    if (!space.cooperative().satisfied(q)) continue;
+    const bool a = f(q);
+    const std::uint64_t misses = f.placementMisses();
+    // The group turned by psi about the world origin and moved by (dx, dy).
+    const double psi = rng.uniform(-kPi, kPi), dx = rng.uniform(-5, 5), dy = rng.uniform(-5, 5);
+    const Eigen::Rotation2Dd R(psi);
+    VecX m = q;
+    m.head<2>() = R * q.head<2>() + Vec2(dx, dy);
+    m[sys.yawIndex()] = wrapAngle(q[sys.yawIndex()] + psi);
+    for (int c = 0; c < sys.numCharacters(); ++c) {
+      const int b = sys.baseIndex(c);
+      m.segment<2>(b) = R * q.segment<2>(b) + Vec2(dx, dy);
+      m[b + 2] = wrapAngle(q[b + 2] + psi);
+    }
+    const bool moved = f(m);
+    EXPECT_EQ(a, moved) << "sample " << i;
+    ++asked;
+    accepted += a;
+    // Rounding may put the moved placement in the next cell; nearly always it is the same one.
+    EXPECT_LE(f.placementMisses() - misses, 1u);
+    // A second test, which has never seen this placement, answers the same.
+    if (i % 10 == 0) EXPECT_EQ(fresh(m), moved);
+  }
+  EXPECT_GT(accepted, 10);
+  EXPECT_GT(f.placementHits(), static_cast<std::uint64_t>(asked) / 2);
+}
+
 TEST(GraspFeasibility, ShrugLiftsEitherShoulder) {
   const Scene s = scene("office");
   const Character& ch = *s.characters[0].character;
