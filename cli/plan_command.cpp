@@ -92,6 +92,7 @@ int runPlan(const std::vector<std::string>& args) {
                          {"collision_tests", vp.collisionTests},     {"collision_rejections", vp.collisionRejections},
                          {"filter_tests", vp.filterTests},           {"filter_rejections", vp.filterRejections},
                          {"constraint_rejections", vp.constraintRejections},
+                         {"middle_rejections", vp.middleRejections},
                          {"point_cache_hits", vp.pointCacheHits},    {"motion_cache_hits", vp.motionCacheHits},
                          {"steer_s", vp.steerSeconds},               {"collision_s", vp.collisionSeconds},
                          {"filter_s", vp.filterSeconds},

@@ -85,6 +85,11 @@ bool CooperativeSpace::carrierOk(const Vec3& b, int c, const Pose& object, doubl
   return true;
 }
 
+bool CooperativeSpace::carrierSatisfied(const VecX& q, int c) const {
+  const Pose object = sys_.objectPose(q);
+  return carrierOk(sys_.base(q, c), c, object, yawOfPose(object));
+}
+
 bool CooperativeSpace::satisfied(const VecX& q) const {
   for (const LinkExtension& l : links_) {
     const double d = (sys_.base(q, l.a).head<2>() - sys_.base(q, l.b).head<2>()).norm();

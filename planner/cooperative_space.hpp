@@ -49,6 +49,8 @@ public:
 
   /// Every grasp frame inside its arm's shell, every heading within tolerance, every link within its extension.
   bool satisfied(const VecX& q) const;
+  /// Character c's part of satisfied(): its grasp frames in its shells and its heading (not the links).
+  bool carrierSatisfied(const VecX& q, int c) const;
   /// A configuration drawn inside the limits (collisions are not checked); false when none could be built.
   bool sample(Rng& rng, VecX& q) const;
   /// Same, with the object drawn around `centre`'s object (Gaussian, spreads in metres and radians).

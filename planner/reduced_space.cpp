@@ -38,6 +38,9 @@ bool sameBits(const VecX& a, const VecX& b) {
 
 ReducedSpace::ReducedSpace(const Scene& scene)
     : scene_(scene), sys_(scene), coop_(sys_), world_(makeCollisionWorld(scene)) {
+  bool mannequin = false, other = false;
+  for (int c = 0; c < sys_.numCharacters(); ++c) (sys_.isMannequin(c) ? mannequin : other) = true;
+  hasMixedCarriers_ = mannequin && other;
   clearCaches();
 }
 
@@ -198,8 +201,30 @@ bool ReducedSpace::checkMotionAt(const VecX& a, const VecX& b, double step) {
   return ok;
 }
 
+bool ReducedSpace::middleHolds(const VecX& a, const VecX& b) const {
+  Timed timed(profile_.steerSeconds);
+  VecX q = a;
+  sys_.setObject(q, StraightLinePath{sys_.objectConfig(a), sys_.objectConfig(b), sys_.horizontal()}.eval(0.5));
+  for (int c = 0; c < sys_.numCharacters(); ++c) {
+    if (sys_.isMannequin(c)) continue;
+    const Vec3 pa = sys_.base(a, c), pb = sys_.base(b, c);
+    const auto p = sys_.steering(c).steer({pa.x(), pa.y(), pa.z()}, {pb.x(), pb.y(), pb.z()});
+    const PlanarConfig m = p->eval(0.5 * p->length());
+    q.segment<3>(sys_.baseIndex(c)) = Vec3(m.x, m.y, m.theta);
+    if (!coop_.carrierSatisfied(q, c)) return false;
+  }
+  return true;
+}
+
 bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
   if (!sys_.forwardFeasible(a, b)) return false;
+  // Where mannequins and robots carry together, most local paths the lattice guide proposes fail because a
+  // robot's Reeds–Shepp curve swings it out of its hold: seen at the middle for the price of that curve alone,
+  // before the mannequins' Bezier tables are built.
+  if (hasMixedCarriers_ && !middleHolds(a, b)) {
+    ++profile_.middleRejections;
+    return false;
+  }
   const CompositePath* built;
   {
     Timed timed(profile_.steerSeconds);

@@ -44,6 +44,7 @@ struct ValidityProfile {
   std::uint64_t collisionRejections = 0;
   std::uint64_t filterTests = 0, filterRejections = 0;
   std::uint64_t constraintRejections = 0;  ///< bounds or cooperative constraints
+  std::uint64_t middleRejections = 0;      ///< local paths refused at their middle before being built whole
   std::uint64_t pointCacheHits = 0;        ///< configurations answered from the cache (no query made)
   std::uint64_t motionCacheHits = 0;       ///< local paths answered from the cache
   double steerSeconds = 0, collisionSeconds = 0, filterSeconds = 0;
@@ -118,6 +119,9 @@ private:
   bool collisionFree(const VecX& q);
   bool collisionFreeUntimed(const VecX& q);
   bool motionValid(const VecX& a, const VecX& b, double step);
+  /// The middle of the local path for the object and the bodies that aren't mannequins only, against their
+  /// cooperative constraints: false when one of them breaks there (then the path is invalid).
+  bool middleHolds(const VecX& a, const VecX& b) const;
   bool passesFilter(const VecX& q);
   const CompositePath& cached(const VecX& a, const VecX& b) const;
 
@@ -140,6 +144,7 @@ private:
   std::vector<PointSlot> pointCache_;
   std::vector<MotionSlot> motionCache_;
   std::uint64_t cacheRevision_ = 0;
+  bool hasMixedCarriers_ = false;  // mannequins and other characters together (middleHolds pays off)
   std::vector<GroupId> bounds_, objectOnly_;  ///< the locomotion bounds' groups, and the object's (no allocation per query)
 };
 

@@ -31,6 +31,13 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 }  // namespace
 
 BezierPath::BezierPath(const std::array<Vec2, 4>& controlPoints) : p_(controlPoints) {
+  // The derivative in power form, and the polygon's length, once: the tables below evaluate them hundreds of
+  // times (the curve is built for every local path a planner looks at).
+  const Vec2 e0 = p_[1] - p_[0], e1 = p_[2] - p_[1], e2 = p_[3] - p_[2];
+  d0_ = 3 * e0;
+  d1_ = 6 * (e1 - e0);
+  d2_ = 3 * (e0 - 2 * e1 + e2);
+  polygon_ = e0.norm() + e1.norm() + e2.norm();
   const double tol = kLengthTolerance * polygonLength();
   knots_ = {0.0};
   cumulative_ = {0.0};
@@ -74,14 +81,9 @@ Vec2 BezierPath::point(double u) const {
   return v * v * v * p_[0] + 3 * v * v * u * p_[1] + 3 * v * u * u * p_[2] + u * u * u * p_[3];
 }
 
-Vec2 BezierPath::derivative(double u) const {
-  const double v = 1 - u;
-  return 3 * (v * v * (p_[1] - p_[0]) + 2 * v * u * (p_[2] - p_[1]) + u * u * (p_[3] - p_[2]));
-}
+Vec2 BezierPath::derivative(double u) const { return d0_ + u * (d1_ + u * d2_); }
 
-Vec2 BezierPath::secondDerivative(double u) const {
-  return 6 * ((1 - u) * (p_[2] - 2 * p_[1] + p_[0]) + u * (p_[3] - 2 * p_[2] + p_[1]));
-}
+Vec2 BezierPath::secondDerivative(double u) const { return d1_ + 2 * u * d2_; }
 
 double BezierPath::lengthBetween(double u0, double u1) const {
   const double half = (u1 - u0) / 2, mid = (u0 + u1) / 2;
@@ -101,14 +103,14 @@ void BezierPath::addInterval(double u0, double u1, double whole, double tol, int
   addInterval(mid, u1, right, tol, depth + 1);
 }
 
-double BezierPath::polygonLength() const {
-  return (p_[1] - p_[0]).norm() + (p_[2] - p_[1]).norm() + (p_[3] - p_[2]).norm();
-}
+double BezierPath::polygonLength() const { return polygon_; }
 
 // Roots in (0, 1) of d|B'|^2/du = 2 B'.B'', a cubic: sign changes on a grid, then bisection.
 std::vector<double> BezierPath::speedExtrema() const {
+  // B'.B'' in power form: (d0 + d1 u + d2 u^2).(d1 + 2 d2 u).
+  const double c0 = d0_.dot(d1_), c1 = 2 * d0_.dot(d2_) + d1_.dot(d1_), c2 = 3 * d1_.dot(d2_), c3 = 2 * d2_.dot(d2_);
+  const auto f = [&](double u) { return c0 + u * (c1 + u * (c2 + u * c3)); };
   std::vector<double> roots;
-  const auto f = [&](double u) { return derivative(u).dot(secondDerivative(u)); };
   const int n = kCurvatureSamples;
   double u0 = 0, f0 = f(0);
   for (int j = 1; j <= n; ++j) {
@@ -130,10 +132,10 @@ std::vector<double> BezierPath::speedExtrema() const {
 
 double BezierPath::curvatureAtParameter(double u) const {
   const Vec2 d1 = derivative(u), d2 = secondDerivative(u);
-  const double speed = d1.norm();
+  const double speed2 = d1.squaredNorm();
   // Relative to the control polygon so that the test does not depend on the scene's scale.
-  if (speed <= 1e-12 * polygonLength()) return std::numeric_limits<double>::infinity();
-  return cross(d1, d2) / (speed * speed * speed);
+  if (speed2 <= 1e-24 * polygon_ * polygon_) return std::numeric_limits<double>::infinity();
+  return cross(d1, d2) / (speed2 * std::sqrt(speed2));
 }
 
 double BezierPath::parameterAt(double s) const {

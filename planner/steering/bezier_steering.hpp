@@ -45,6 +45,8 @@ private:
   double lengthBetween(double u0, double u1) const;
 
   std::array<Vec2, 4> p_;
+  Vec2 d0_, d1_, d2_;        // B'(u) = d0 + d1 u + d2 u^2 (the hodograph in power form)
+  double polygon_ = 0;       // the control polygon's length
   std::vector<double> knots_;       // Bezier parameters of the arc-length table, 0 to 1
   std::vector<double> cumulative_;  // arc length at each knot
   double maxCurvature_ = 0;
