@@ -174,7 +174,8 @@ VecX ReducedSpace::interpolate(const VecX& a, const VecX& b, double t) const {
 
 int ReducedSpace::resolutionSteps(double length, double step) const {
   if (!(step > 0)) step = scene_.parameters.collisionStep > 0 ? scene_.parameters.collisionStep : 0.02;
-  return std::max(1, static_cast<int>(std::ceil(length / step)));
+  const int n = std::max(2, static_cast<int>(std::ceil(length / step)));
+  return n + n % 2;
 }
 
 bool ReducedSpace::checkMotion(const VecX& a, const VecX& b) { return checkMotionAt(a, b, 0); }

@@ -92,8 +92,8 @@ public:
   void resetProfile() { profile_ = ValidityProfile{}; }
   /// Why q is invalid, in words (empty when valid); for reports and the studio.
   std::string whyInvalid(const VecX& q);
-  /// Number of configurations a local path of this length is checked at (step: metres between them; 0: the
-  /// scene's collision step).
+  /// Number of intervals a local path of this length is cut into, its points i/n (0 < i < n) checked (step:
+  /// metres between them; 0: the scene's collision step). Even, so that the middle is one of them.
   int resolutionSteps(double length, double step = 0) const;
   /// checkMotion at a coarser step than the scene's (a search that verifies its answer at the full resolution).
   bool checkMotionAt(const VecX& a, const VecX& b, double step);
