@@ -1,11 +1,60 @@
 #include "animation/body_world.hpp"
 
+#include <array>
+
+#include "animation/coverage_grid.hpp"
 #include "core/kinematics.hpp"
 
 namespace porter::animation {
 
-BodyWorld::BodyWorld(const Scene& scene) : scene_(scene), world_(std::make_unique<CollisionWorld>()) {
-  for (const EnvironmentItem& it : scene.environment) world_->addStatic(*it.mesh, it.pose, it.name);
+namespace {
+
+// Metres added to a placed body's bounds before asking whether the region holds it: touching counts as contact,
+// and rounding must not drop a triangle that touches.
+constexpr double kRegionSlack = 1e-3;
+
+}  // namespace
+
+BodyWorld::BodyWorld(const Scene& scene) : BodyWorld(scene, nullptr) {}
+
+BodyWorld::BodyWorld(const Scene& scene, const Animation& around) : BodyWorld(scene, &around) {}
+
+BodyWorld::~BodyWorld() = default;
+
+BodyWorld::BodyWorld(const Scene& scene, const Animation* around)
+    : scene_(scene), world_(std::make_unique<CollisionWorld>()) {
+  objectBox_ = boundsOf(scene.object.collisionShapes);
+  for (const CharacterInstance& ci : scene.characters) {
+    std::vector<Box> boxes;
+    for (const Body& b : ci.character->model.bodies()) boxes.push_back(boundsOf(b.collision));
+    bodyBoxes_.push_back(std::move(boxes));
+  }
+  if (around && around->numFrames() > 0) {
+    // The region: per frame, the bounds of each character's bodies and of the object, grown by the margin.
+    std::vector<std::pair<Vec3, Vec3>> boxes;
+    const Vec3 margin = Vec3::Constant(magic::kRegionMargin);
+    const auto grow = [&](const Box& box, const Pose& pose, Vec3& lo, Vec3& hi) {
+      if (box.none) return;
+      const Vec3 c = pose * box.centre, e = pose.linear().cwiseAbs() * box.half;
+      lo = lo.cwiseMin(c - e);
+      hi = hi.cwiseMax(c + e);
+    };
+    for (int k = 0; k < around->numFrames(); ++k) {
+      Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+      grow(objectBox_, around->object[k], lo, hi);
+      boxes.push_back({lo - margin, hi + margin});
+      for (int c = 0; c < around->numCharacters(); ++c) {
+        const Model& m = scene.characters[c].character->model;
+        Data d(m);
+        forwardKinematics(m, d, around->characters[c][k]);
+        lo = Vec3::Constant(1e300), hi = -lo;
+        for (int b = 0; b < m.numBodies(); ++b) grow(bodyBoxes_[c][b], d.bodyPoses[b], lo, hi);
+        boxes.push_back({lo - margin, hi + margin});
+      }
+    }
+    region_ = std::make_unique<CoverageGrid>(boxes, magic::kRegionCell, magic::kRegionMaxCells);
+  }
+  addEnvironment(true);
   world_->finalize();
   object_ = world_->addGroup(scene.object.collisionShapes, "object");
   everything_.push_back(object_);
@@ -40,6 +89,7 @@ BodyWorld::BodyWorld(const Scene& scene) : scene_(scene), world_(std::make_uniqu
     for (int b = 0; b < m.numBodies(); ++b) chains[static_cast<int>(m.joint(b).group)].push_back(b);
     chainBodies_.push_back(std::move(chains));
     groups_.push_back(std::move(gs));
+    placed_.push_back(Placement{VecX(), Data(m), std::vector<char>(m.numJoints(), 0)});
   }
   // A grasping hand touches the object by design, and so does the end of its forearm: the forearm's capsule
   // reaches the wrist centre, which sits a hand's half-thickness (1.5 cm) off the held surface, less than the
@@ -58,14 +108,122 @@ BodyWorld::BodyWorld(const Scene& scene) : scene_(scene), world_(std::make_uniqu
   world_->resetCount();
 }
 
-void BodyWorld::placeCharacter(int c, const VecX& q) {
-  const Model& m = scene_.characters[c].character->model;
-  Data d(m);
-  forwardKinematics(m, d, q);
-  for (int b = 0; b < m.numBodies(); ++b) world_->setPose(groups_[c][b], d.bodyPoses[b]);
+BodyWorld::Box BodyWorld::boundsOf(const std::vector<Shape>& shapes) const {
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (const Shape& s : shapes) {
+    Vec3 half;
+    Vec3 mid = Vec3::Zero();
+    switch (s.kind) {
+      case Shape::Kind::Box: half = s.halfExtents; break;
+      case Shape::Kind::Sphere: half = Vec3::Constant(s.radius); break;
+      case Shape::Kind::Capsule: half = Vec3(s.radius, s.radius, s.length / 2 + s.radius); break;
+      case Shape::Kind::Cylinder: half = Vec3(s.radius, s.radius, s.length / 2); break;
+      case Shape::Kind::Mesh: {
+        const auto [l, h] = s.mesh->bounds();
+        mid = (l + h) / 2;
+        half = (h - l) / 2;
+        break;
+      }
+    }
+    const Vec3 c = s.offset * mid, e = s.offset.linear().cwiseAbs() * half;
+    lo = lo.cwiseMin(c - e);
+    hi = hi.cwiseMax(c + e);
+  }
+  if (shapes.empty()) return Box{};
+  return Box{(lo + hi) / 2, (hi - lo) / 2 + Vec3::Constant(kRegionSlack), false};
 }
 
-void BodyWorld::placeObject(const Pose& pose) { world_->setPose(object_, pose); }
+void BodyWorld::addEnvironment(bool near) {
+  for (const EnvironmentItem& it : scene_.environment) {
+    const TriangleMesh& mesh = *it.mesh;
+    if (!region_) {
+      world_->addStatic(mesh, it.pose, it.name);
+      continue;
+    }
+    const auto [l, h] = mesh.bounds();
+    const Vec3 c = it.pose * ((l + h) / 2), e = it.pose.linear().cwiseAbs() * ((h - l) / 2);
+    const bool touches = region_->touches(c - e, c + e);
+    if (!touches || region_->contains(c - e, c + e)) {  // all in or all out
+      if (touches == near) world_->addStatic(mesh, it.pose, it.name);
+      continue;
+    }
+    std::vector<Vec3> world(mesh.vertices.size());
+    for (std::size_t i = 0; i < world.size(); ++i) world[i] = it.pose * mesh.vertices[i];
+    TriangleMesh part;
+    std::vector<int> index(mesh.vertices.size(), -1);  // mesh vertex -> part vertex
+    for (const auto& t : mesh.triangles) {
+      const Vec3& a = world[t[0]];
+      const Vec3& b = world[t[1]];
+      const Vec3& d = world[t[2]];
+      if (region_->touches(a.cwiseMin(b).cwiseMin(d), a.cwiseMax(b).cwiseMax(d)) != near) continue;
+      std::array<int, 3> pt;
+      for (int i = 0; i < 3; ++i) {
+        if (index[t[i]] < 0) {
+          index[t[i]] = static_cast<int>(part.vertices.size());
+          part.vertices.push_back(mesh.vertices[t[i]]);
+        }
+        pt[i] = index[t[i]];
+      }
+      part.triangles.push_back(pt);
+    }
+    // In the item's frame, moved by its pose: the same world coordinates as the whole item's.
+    if (!part.triangles.empty()) world_->addStatic(part, it.pose, it.name);
+  }
+}
+
+void BodyWorld::keepInRegion(const Box* boxes, const Pose* poses, std::size_t n, const char* moved) {
+  // One test for all the bodies together, which passes almost always; body by body only when it fails.
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (std::size_t b = 0; b < n; ++b) {
+    if (boxes[b].none || (moved && !moved[b])) continue;
+    const Vec3 c = poses[b] * boxes[b].centre, e = poses[b].linear().cwiseAbs() * boxes[b].half;
+    lo = lo.cwiseMin(c - e);
+    hi = hi.cwiseMax(c + e);
+  }
+  if (!(lo.array() <= hi.array()).all() || region_->contains(lo, hi)) return;
+  for (std::size_t b = 0; b < n; ++b) {
+    if (boxes[b].none || (moved && !moved[b])) continue;
+    const Vec3 c = poses[b] * boxes[b].centre, e = poses[b].linear().cwiseAbs() * boxes[b].half;
+    if (!region_->contains(c - e, c + e)) {
+      addEnvironment(false);
+      region_.reset();
+      world_->finalize();
+      return;
+    }
+  }
+}
+
+void BodyWorld::placeCharacter(int c, const VecX& q) {
+  const Model& m = scene_.characters[c].character->model;
+  Placement& p = placed_[c];
+  if (p.q.size() != q.size()) {
+    forwardKinematics(m, p.data, q);
+    p.q = q;
+    if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size());
+    for (int b = 0; b < m.numBodies(); ++b) world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
+    return;
+  }
+  // Only the joints whose coordinates changed, and those below them, move: tuning changes an arm or the spine
+  // and asks again. The products are forwardKinematics' own, so the poses are the same to the bit.
+  const auto& joints = m.joints();
+  for (int k = 0; k < m.numJoints(); ++k) {
+    const Joint& j = joints[k];
+    p.moved[k] = (j.parent >= 0 && p.moved[j.parent]) || q.segment(j.idxQ, j.nq) != p.q.segment(j.idxQ, j.nq);
+    if (!p.moved[k]) continue;
+    const Pose& parent = j.parent < 0 ? Pose::Identity() : p.data.bodyPoses[j.parent];
+    p.data.jointFrames[k] = parent * j.placement;
+    p.data.bodyPoses[k] = p.data.jointFrames[k] * j.motion(q.segment(j.idxQ, j.nq));
+  }
+  p.q = q;
+  if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size(), p.moved.data());
+  for (int b = 0; b < m.numBodies(); ++b)
+    if (p.moved[b]) world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
+}
+
+void BodyWorld::placeObject(const Pose& pose) {
+  if (region_) keepInRegion(&objectBox_, &pose, 1);
+  world_->setPose(object_, pose);
+}
 
 void BodyWorld::placeFrame(const Animation& anim, int k) {
   placeObject(anim.object[k]);

@@ -1,7 +1,9 @@
 #pragma once
 // The full-body collision world of stages II–III: the environment, every rigid body of every character and the
 // carried object, with the pairs that can never matter filtered out (adjacent links, pairs already touching in
-// the character's rest pose, and each grasping hand with the object it holds).
+// the character's rest pose, and each grasping hand with the object it holds). Built for one animation, it keeps
+// only the environment near where that animation moves: a scene's BVH of 150 k triangles takes 200 ms to build,
+// the few thousand the characters pass by a few.
 #include <memory>
 #include <vector>
 
@@ -10,15 +12,32 @@
 
 namespace porter::animation {
 
+class CoverageGrid;
+
+namespace magic {
+/// Metres kept around every body and the object on every frame of the animation the world is built for: tuning
+/// swings an elbow or shifts the object about this far (farther only costs the rest of the environment).
+constexpr double kRegionMargin = 0.3;
+/// Metres: the region's voxel edge, and the most voxels it may have (the edge grows in a large scene).
+constexpr double kRegionCell = 0.1;
+constexpr long kRegionMaxCells = 2'000'000;
+}  // namespace magic
+
 /// The behaviour chain a body belongs to (§4.2); the object counts with the grasp chain (§5.3).
 using Chain = DofGroup;
 
 class BodyWorld {
 public:
-  /// scene: with assets loaded; kept by reference.
+  /// scene: with assets loaded; kept by reference. The whole environment.
   explicit BodyWorld(const Scene& scene);
+  /// The environment near `around` only (every body and the object on every frame, magic::kRegionMargin
+  /// around them). A placement that leaves that region first adds the rest, so every answer is the whole
+  /// environment's.
+  BodyWorld(const Scene& scene, const Animation& around);
+  ~BodyWorld();
 
-  /// Places character c at configuration q (size model.nq()).
+  /// Places character c at configuration q (size model.nq()). Poses set on its groups through world() directly
+  /// are not seen: a body whose joints keep their values stays where the last placement put it.
   void placeCharacter(int c, const VecX& q);
   void placeObject(const Pose& pose);
   /// Places everything as at frame k of the animation.
@@ -45,14 +64,38 @@ public:
 
   CollisionWorld& world() { return *world_; }
   std::uint64_t checks() const { return world_->checkCount(); }
+  /// True while only the region near the animation is in the world.
+  bool culled() const { return region_ != nullptr; }
 
 private:
+  struct Box {
+    Vec3 centre = Vec3::Zero(), half = Vec3::Zero();  ///< in the body (object) frame
+    bool none = true;                                   ///< no collision shape
+  };
+  // What a character was last placed at (empty q: not yet), for moving only what changes.
+  struct Placement {
+    VecX q;
+    Data data;
+    std::vector<char> moved;  // per joint, in the last placement
+  };
+  BodyWorld(const Scene& scene, const Animation* around);
+  // The environment's triangles, only those near the region when `near`, only the others when not.
+  void addEnvironment(bool near);
+  // Adds the rest of the environment when one of n bodies (or the object) of `boxes` placed at `poses` leaves
+  // the region; moved (size n, or null for all): the bodies to look at.
+  void keepInRegion(const Box* boxes, const Pose* poses, std::size_t n, const char* moved = nullptr);
+  Box boundsOf(const std::vector<Shape>& shapes) const;
+
   const Scene& scene_;
   std::unique_ptr<CollisionWorld> world_;
   std::vector<std::vector<GroupId>> groups_;
   std::vector<std::vector<std::vector<int>>> chainBodies_;  // [c][chain][i]
   std::vector<GroupId> everything_;
   GroupId object_ = -1;
+  std::vector<std::vector<Box>> bodyBoxes_;  // [c][b]: each body's collision shapes' bounds
+  Box objectBox_;
+  std::unique_ptr<CoverageGrid> region_;     // null: the whole environment is in
+  std::vector<Placement> placed_;
 };
 
 }  // namespace porter::animation

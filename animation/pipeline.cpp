@@ -90,8 +90,8 @@ bool Pipeline::tune(const planner::StopFn& stop) {
     return false;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  if (!world_) world_ = std::make_unique<BodyWorld>(scene_);
   Animation tuned = untuned_;  // rerunnable: always tune what GENERATEANIMATION made
+  world_ = std::make_unique<BodyWorld>(scene_, tuned);  // the environment near this animation
   ResidualReport before = findResidualCollisions(*world_, tuned);
   // Each retry tunes with its own stream of the one seed.
   TuningReport report =
