@@ -19,7 +19,7 @@ void usage(std::ostream& out) {
          "  plan SCENE [options]    plan the scene: --stage plan, --seed N, --planner NAME, --roadmap FILE,\n"
          "                          --out DIR, --fps F; writes DIR/report.json and DIR/path.json\n"
          "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --json FILE\n"
-         "  verify FILE.glb         check an exported animation frame by frame (intersections, grasp closure):\n"
+         "  verify FILE.glb|DIR     check an exported animation frame by frame (intersections, grasp closure):\n"
          "                          --tolerance M (0.001), --json FILE; exit 5 when not clean\n"
          "  plugins [--json]        the plugins loaded (planners, steering methods, character formats), from where\n"
          "  import-ompl PROBLEM.cfg --out SCENE.json\n"

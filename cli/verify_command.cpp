@@ -1,9 +1,10 @@
-// porter verify FILE.glb [--tolerance M] [--json FILE]: an independent check of an exported animation, from the
+// porter verify FILE.glb|DIR [--tolerance M] [--json FILE]: an independent check of an exported animation, from the
 // file alone (cli/gltf_verify.hpp says what is checked). Exit status 0 when clean, 5 when anything intersects
 // deeper than the tolerance, a grasp does not close or the object tilts.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -32,12 +33,20 @@ std::string mm(double metres) {
 }  // namespace
 
 int runVerify(const std::vector<std::string>& args) {
-  Options o(args, "porter verify FILE.glb [--tolerance METRES] [--json FILE]");
+  Options o(args, "porter verify FILE.glb|DIR [--tolerance METRES] [--json FILE]");
   VerifyOptions opt;
   opt.tolerance = o.number("--tolerance", opt.tolerance);
   const std::string jsonPath = o.value("--json", "");
-  const std::string file = o.positional("the GLB file");
+  std::string file = o.positional("the GLB file");
   o.finish();
+  // A plan's output directory stands for the animation.glb `porter plan` wrote there.
+  if (std::filesystem::is_directory(file)) {
+    const std::filesystem::path glb = std::filesystem::path(file) / "animation.glb";
+    if (!std::filesystem::is_regular_file(glb))
+      throw Error(file + " is a directory without an animation.glb (give the GLB file, or the --out directory of "
+                         "`porter plan`)");
+    file = glb.string();
+  }
   if (!(opt.tolerance >= 0) || !std::isfinite(opt.tolerance))
     throw Error("--tolerance must be a non-negative number of metres");
 

@@ -322,11 +322,20 @@ GuidePath search(ReducedSpace& space, const Search& how) {
 }  // namespace
 
 GuidePath findGuidePath(ReducedSpace& space) {
+  const VecX goal = toReducedVector(space.system().scene(), space.system().scene().goal);
+  // The weighted coarse search's chain is taken when it reaches the goal; one that only comes near it may end
+  // where the query can't join the goal, so then the plain coarse search runs, and the fine one after it, as
+  // without the weighted search; its chain is the last resort.
+  GuidePath weighted = search(space, {1, magic::kGuideCoarseGreed, false, false, magic::kGuideCoarseExpansions});
+  if (weighted.found && weighted.configurations.back() == goal) return weighted;
   GuidePath coarse = search(space, {1, 1.0, false, false, magic::kGuideCoarseExpansions});
+  coarse.expansions += weighted.expansions;
   if (coarse.found) return coarse;
   GuidePath fine = search(space, {magic::kGuideGentle, magic::kGuideGreed, true, true, magic::kGuideMaxExpansions});
   fine.expansions += coarse.expansions;
-  return fine;
+  if (fine.found || !weighted.found) return fine;
+  weighted.expansions = fine.expansions;
+  return weighted;
 }
 
 }  // namespace porter::planner

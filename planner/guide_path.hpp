@@ -23,7 +23,11 @@ constexpr double kGuideLift = 0.1;          ///< height change of a lifting step
 /// While searching, steps are checked every this many metres; the chain found is checked at the scene's step.
 constexpr double kGuideLazyStep = 0.1;
 constexpr int kGuideMaxExpansions = 40000;  ///< lattice states expanded before the guide gives up
-constexpr int kGuideCoarseExpansions = 1000;  ///< the same for the coarse search tried first
+constexpr int kGuideCoarseExpansions = 1000;  ///< the same for each coarse search tried first
+/// Weight of the heuristic in the first coarse search. Weighted, it goes straight through a doorway the plain
+/// one floods the room before (office: 412 expansions against over 1000), but it can run into a dead end (its
+/// cells are first reached by worse placements); then the plain one (weight 1) runs.
+constexpr double kGuideCoarseGreed = 2.0;
 /// Weight of the heuristic (weighted A*: a guide needn't be the shortest way, only a way, found fast).
 constexpr double kGuideGreed = 2.0;
 /// The forward tree is near the goal within this distance (metres) and yaw (radians).

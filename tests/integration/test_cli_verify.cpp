@@ -55,6 +55,16 @@ TEST(CliVerify, BrokenInputIsRefused) {
   EXPECT_EQ(cut.status, 1);
   EXPECT_NE(cut.err.find("truncated"), std::string::npos) << cut.err;
 
+  // The plan's output directory stands for its animation.glb; a directory without one is refused by name.
+  const CliResult byDir = runPorter("verify " + dir);
+  EXPECT_TRUE(byDir.status == 0 || byDir.status == 5) << byDir.err;
+  EXPECT_EQ(byDir.status, runPorter("verify " + dir + "/animation.glb").status);
+  EXPECT_NE(byDir.out.find("frames"), std::string::npos) << byDir.out;
+  const std::string empty = freshDir("verify_empty");
+  const CliResult noGlb = runPorter("verify " + empty);
+  EXPECT_EQ(noGlb.status, 1);
+  EXPECT_NE(noGlb.err.find("without an animation.glb"), std::string::npos) << noGlb.err;
+
   EXPECT_NE(runPorter("verify " + dir + "/animation.glb --tolerance x").status, 0);
   EXPECT_NE(runPorter("verify " + dir + "/animation.glb --tolerance -1").status, 0);
   EXPECT_NE(runPorter("verify").status, 0);
