@@ -1,5 +1,6 @@
 #include "animation/body_world.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "animation/coverage_grid.hpp"
@@ -105,6 +106,9 @@ BodyWorld::BodyWorld(const Scene& scene, const Animation* around)
     if (scene.characters[c].character->kind == CharacterKind::Mannequin && forearm >= 0)
       world_->ignorePair(groups_[c][forearm], object_);
   }
+  // Until placed through this class, a group may be anywhere.
+  groupBox_.assign(world_->numGroups(), {Vec3::Constant(-1e300), Vec3::Constant(1e300)});
+  skip_.assign(world_->numGroups(), 0);
   world_->resetCount();
 }
 
@@ -200,7 +204,10 @@ void BodyWorld::placeCharacter(int c, const VecX& q) {
     forwardKinematics(m, p.data, q);
     p.q = q;
     if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size());
-    for (int b = 0; b < m.numBodies(); ++b) world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
+    for (int b = 0; b < m.numBodies(); ++b) {
+      world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
+      setBox(groups_[c][b], bodyBoxes_[c][b], p.data.bodyPoses[b]);
+    }
     return;
   }
   // Only the joints whose coordinates changed, and those below them, move: tuning changes an arm or the spine
@@ -208,7 +215,8 @@ void BodyWorld::placeCharacter(int c, const VecX& q) {
   const auto& joints = m.joints();
   for (int k = 0; k < m.numJoints(); ++k) {
     const Joint& j = joints[k];
-    p.moved[k] = (j.parent >= 0 && p.moved[j.parent]) || q.segment(j.idxQ, j.nq) != p.q.segment(j.idxQ, j.nq);
+    p.moved[k] = (j.parent >= 0 && p.moved[j.parent]) ||
+                 !std::equal(q.data() + j.idxQ, q.data() + j.idxQ + j.nq, p.q.data() + j.idxQ);
     if (!p.moved[k]) continue;
     const Pose& parent = j.parent < 0 ? Pose::Identity() : p.data.bodyPoses[j.parent];
     p.data.jointFrames[k] = parent * j.placement;
@@ -217,12 +225,16 @@ void BodyWorld::placeCharacter(int c, const VecX& q) {
   p.q = q;
   if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size(), p.moved.data());
   for (int b = 0; b < m.numBodies(); ++b)
-    if (p.moved[b]) world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
+    if (p.moved[b]) {
+      world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
+      setBox(groups_[c][b], bodyBoxes_[c][b], p.data.bodyPoses[b]);
+    }
 }
 
 void BodyWorld::placeObject(const Pose& pose) {
   if (region_) keepInRegion(&objectBox_, &pose, 1);
   world_->setPose(object_, pose);
+  setBox(object_, objectBox_, pose);
 }
 
 void BodyWorld::placeFrame(const Animation& anim, int k) {
@@ -236,27 +248,37 @@ const std::vector<int>& BodyWorld::chainBodies(int c, Chain chain) const {
   return chainBodies_[c][static_cast<int>(chain)];
 }
 
-bool BodyWorld::chainCollides(int c, Chain chain) {
-  std::vector<GroupId> mine;
-  for (int b : chainBodies(c, chain)) mine.push_back(groups_[c][b]);
-  if (mine.empty()) return false;
-  // Against the environment, everything else, and among themselves; ignored pairs are skipped by the world.
-  std::vector<GroupId> others;
-  for (GroupId g : everything_)
-    if (std::find(mine.begin(), mine.end(), g) == mine.end()) others.push_back(g);
-  return world_->anyCollision(mine, others, true);
-}
+bool BodyWorld::chainCollides(int c, Chain chain) { return bodiesCollide(c, chainBodies(c, chain)); }
 
 bool BodyWorld::bodiesCollide(int c, const std::vector<int>& bodies, const std::vector<int>& except) {
-  std::vector<GroupId> mine, skip;
-  for (int b : bodies) mine.push_back(groups_[c][b]);
-  for (int b : except) skip.push_back(groups_[c][b]);
-  if (mine.empty()) return false;
-  std::vector<GroupId> others;
+  if (bodies.empty()) return false;
+  // Against the environment, everything else, and among themselves; ignored pairs are skipped by the world.
+  // Only the others whose bounds meet the bodies' are handed over: the world would find those apart anyway.
+  std::fill(skip_.begin(), skip_.end(), 0);
+  mine_.clear();
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (int b : bodies) {
+    const GroupId g = groups_[c][b];
+    mine_.push_back(g);
+    skip_[g] = 1;
+    lo = lo.cwiseMin(groupBox_[g].first);
+    hi = hi.cwiseMax(groupBox_[g].second);
+  }
+  for (int b : except) skip_[groups_[c][b]] = 1;
+  others_.clear();
   for (GroupId g : everything_)
-    if (std::find(mine.begin(), mine.end(), g) == mine.end() && std::find(skip.begin(), skip.end(), g) == skip.end())
-      others.push_back(g);
-  return world_->anyCollision(mine, others, true);
+    if (!skip_[g] && (groupBox_[g].first.array() <= hi.array()).all() && (lo.array() <= groupBox_[g].second.array()).all())
+      others_.push_back(g);
+  return world_->anyCollision(mine_, others_, true);
+}
+
+void BodyWorld::setBox(GroupId g, const Box& box, const Pose& pose) {
+  if (box.none) {  // nothing to meet
+    groupBox_[g] = {Vec3::Constant(1e300), Vec3::Constant(-1e300)};
+    return;
+  }
+  const Vec3 c = pose * box.centre, e = pose.linear().cwiseAbs() * box.half;
+  groupBox_[g] = {c - e, c + e};
 }
 
 }  // namespace porter::animation

@@ -36,8 +36,9 @@ public:
   BodyWorld(const Scene& scene, const Animation& around);
   ~BodyWorld();
 
-  /// Places character c at configuration q (size model.nq()). Poses set on its groups through world() directly
-  /// are not seen: a body whose joints keep their values stays where the last placement put it.
+  /// Places character c at configuration q (size model.nq()). Place bodies and the object through this class
+  /// only: a pose set on a group through world() directly is not seen (a body whose joints keep their values
+  /// stays where the last placement put it, and queries cull by the bounds of the last placement).
   void placeCharacter(int c, const VecX& q);
   void placeObject(const Pose& pose);
   /// Places everything as at frame k of the animation.
@@ -85,6 +86,8 @@ private:
   // the region; moved (size n, or null for all): the bodies to look at.
   void keepInRegion(const Box* boxes, const Pose* poses, std::size_t n, const char* moved = nullptr);
   Box boundsOf(const std::vector<Shape>& shapes) const;
+  // Group g's world bounds from its shapes' local box placed at pose.
+  void setBox(GroupId g, const Box& box, const Pose& pose);
 
   const Scene& scene_;
   std::unique_ptr<CollisionWorld> world_;
@@ -96,6 +99,9 @@ private:
   Box objectBox_;
   std::unique_ptr<CoverageGrid> region_;     // null: the whole environment is in
   std::vector<Placement> placed_;
+  std::vector<std::pair<Vec3, Vec3>> groupBox_;  // per group: world bounds where it was last placed
+  std::vector<char> skip_;                       // per group: scratch of bodiesCollide
+  std::vector<GroupId> mine_, others_;
 };
 
 }  // namespace porter::animation

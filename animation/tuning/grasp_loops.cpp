@@ -89,7 +89,18 @@ bool nearestFeasibleSwivel(const std::vector<SwivelInterval>& intervals, double 
 
 }  // namespace
 
+Pose GraspLoops::shoulderFrame(int i, const VecX& q) const {
+  const GraspLoop& l = loops_[i];
+  if (!l.human) return Pose::Identity();
+  return l.human->shoulderFrame(scene_.characters[l.character].character->model, q, Pose::Identity());
+}
+
 bool GraspLoops::close(int i, VecX& q, const Pose& object, double phi, const VecX& reference) const {
+  return close(i, q, object, phi, reference, shoulderFrame(i, q));
+}
+
+bool GraspLoops::close(int i, VecX& q, const Pose& object, double phi, const VecX& reference,
+                       const Pose& shoulder) const {
   const GraspLoop& l = loops_[i];
   const Model& m = scene_.characters[l.character].character->model;
   const Pose target = object * l.frame;
@@ -101,7 +112,6 @@ bool GraspLoops::close(int i, VecX& q, const Pose& object, double phi, const Vec
     q = trial;
     return true;
   }
-  const Pose shoulder = l.human->shoulderFrame(m, q, Pose::Identity());
   VecX arm = opt.previous;
   IkResult r = l.human->solveWithSwivel(shoulder, target, phi, arm, opt);
   if (!r.ok()) {

@@ -36,6 +36,10 @@ public:
   /// gives the branch tie-breaks. Robot: the solution nearest `reference`'s arm. False when the loop can't close
   /// (q unchanged then).
   bool close(int i, VecX& q, const Pose& object, double phi, const VecX& reference) const;
+  /// The same with loop i's shoulder frame given (shoulderFrame(i, q), which only the joints above the arm set).
+  bool close(int i, VecX& q, const Pose& object, double phi, const VecX& reference, const Pose& shoulder) const;
+  /// World pose of loop i's shoulder joint frame in q (size nq); the identity for a robot arm.
+  Pose shoulderFrame(int i, const VecX& q) const;
 
   /// Distance (metres) from loop i's hand frame to its grasp frame for q and the object at `object`.
   double closureError(int i, const VecX& q, const Pose& object) const;

@@ -79,6 +79,8 @@ private:
   Pose obj_;
   int lo_ = -1, hi_ = -1;
   int placed_ = -1;  // the frame the world holds (anim_ as it is), -1 when unknown
+  std::vector<Pose> shoulder_;  // per loop: its shoulder frame at frame shoulderFrame_ of original_
+  int shoulderFrame_ = -1;
 };
 
 void GraspTuner::snapshot() {
@@ -90,6 +92,7 @@ void GraspTuner::snapshot() {
     for (int k = 0; k < anim_.numFrames(); ++k)
       swivel_[l][k] = loops_.swivel(l, original_[loops_.loops()[l].character][k]);
   q_.resize(original_.size());
+  shoulderFrame_ = -1;
 }
 
 // Frame k at blend a: the object displaced by a of the sample, the swivels shifted by a of theirs, and every loop
@@ -98,6 +101,11 @@ bool GraspTuner::blend(int k, double a) {
   obj_ = displaced(originalObject_[k], s_, a);
   for (int ci : carriers_) q_[ci] = original_[ci][k];
   const int nl = static_cast<int>(loops_.loops().size());
+  if (shoulderFrame_ != k) {  // the arms move, what carries the shoulders stays: once per frame
+    shoulder_.resize(nl);
+    for (int l = 0; l < nl; ++l) shoulder_[l] = loops_.shoulderFrame(l, original_[loops_.loops()[l].character][k]);
+    shoulderFrame_ = k;
+  }
   for (int l = 0; l < nl; ++l) {
     const GraspLoop& loop = loops_.loops()[l];
     double phi = swivel_[l][k];
@@ -107,13 +115,17 @@ bool GraspTuner::blend(int k, double a) {
         phi += a * s_.swivel[i];
         moved = true;
       }
-    if (moved && !loops_.close(l, q_[loop.character], obj_, phi, original_[loop.character][k])) return false;
+    if (moved && !loops_.close(l, q_[loop.character], obj_, phi, original_[loop.character][k], shoulder_[l]))
+      return false;
   }
   return true;
 }
 
 void GraspTuner::place(int k) {
-  if (placed_ != k) world_.placeFrame(anim_, k);  // the characters that don't carry stay as placed
+  if (placed_ != k)  // the characters that don't carry, as the animation has them (they stay as placed)
+    for (int c = 0; c < anim_.numCharacters(); ++c)
+      if (std::find(carriers_.begin(), carriers_.end(), c) == carriers_.end())
+        world_.placeCharacter(c, anim_.characters[c][k]);
   placed_ = k;
   world_.placeObject(obj_);
   for (int ci : carriers_) world_.placeCharacter(ci, q_[ci]);
