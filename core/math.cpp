@@ -6,15 +6,21 @@
 namespace porter {
 
 double wrapAngle(double a) {
+  if (a >= -kPi && a < kPi) return a;  // nearly always: the planners' inner loops wrap angles already in range
   a = std::fmod(a + kPi, 2 * kPi);
   if (a < 0) a += 2 * kPi;
   return a - kPi;
 }
 
 Mat3 rpyToMatrix(double roll, double pitch, double yaw) {
-  return (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
-          Eigen::AngleAxisd(roll, Vec3::UnitX()))
-      .toRotationMatrix();
+  // Rz(yaw) Ry(pitch) Rx(roll) multiplied out (every validity test builds poses).
+  const double cr = std::cos(roll), sr = std::sin(roll), cp = std::cos(pitch), sp = std::sin(pitch);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  Mat3 R;
+  R << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+      sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
+      -sp, cp * sr, cp * cr;
+  return R;
 }
 
 Vec3 matrixToRpy(const Mat3& R) {
@@ -37,7 +43,13 @@ Pose makePose(const Vec3& t, double roll, double pitch, double yaw) {
   return p;
 }
 
-Pose planarPose(double x, double y, double theta, double z) { return makePose(Vec3(x, y, z), 0, 0, theta); }
+Pose planarPose(double x, double y, double theta, double z) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  Pose p = Pose::Identity();
+  p.linear() << c, -s, 0, s, c, 0, 0, 0, 1;
+  p.translation() = Vec3(x, y, z);
+  return p;
+}
 
 Mat3 expSO3(const Vec3& w) {
   const double a = w.norm();

@@ -23,10 +23,15 @@ private:
   std::chrono::steady_clock::time_point t0_;
 };
 
-/// FNV-1a over the bits of the coordinates, folded with a seed (exact keys: equal bits, equal configuration).
+/// A hash of the bits of the coordinates, a word at a time, folded with a seed (exact keys: equal bits, equal
+/// configuration).
 std::uint64_t hashBits(const VecX& q, std::uint64_t h = 1469598103934665603ull) {
-  const auto* p = reinterpret_cast<const unsigned char*>(q.data());
-  for (std::size_t i = 0; i < static_cast<std::size_t>(q.size()) * sizeof(double); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    std::uint64_t w;
+    std::memcpy(&w, q.data() + i, sizeof w);
+    h = (h ^ w) * 0x9E3779B97F4A7C15ull;
+    h ^= h >> 32;
+  }
   return h;
 }
 

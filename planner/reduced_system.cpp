@@ -99,10 +99,15 @@ bool ReducedSystem::withinBounds(const VecX& q) const {
 }
 
 Pose ReducedSystem::objectPose(const VecX& q) const {
-  const ObjectConfig o = objectConfig(q);
+  // Straight to the matrix (no quaternion on the way): every validity test asks it.
   Pose p = Pose::Identity();
-  p.translation() = o.p;
-  p.linear() = o.q.toRotationMatrix();
+  p.translation() = q.head<3>();
+  if (horizontal()) {
+    const double c = std::cos(q[3]), s = std::sin(q[3]);
+    p.linear() << c, -s, 0, s, c, 0, 0, 0, 1;
+  } else {
+    p.linear() = rpyToMatrix(q[3], q[4], q[5]);
+  }
   return p;
 }
 
