@@ -285,10 +285,20 @@ GuidePath search(ReducedSpace& space, const Search& how) {
         std::abs(wrapAngle(sys.yaw(q) - sys.yaw(goal))) < magic::kGuideNearGoal && verify(tr, i))
       nearGoal = i, nearGoalAt = out.expansions;
     if (nearGoal >= 0 && !how.meet) break;
+    // Lifting or lowering where the group, standing as it is, can't hold the object at that height (an arm's
+    // shell) is not tried: every step up or down from here would be refused the same way, and in the factory
+    // that was five of every six configurations the search looked at.
+    bool canLift[2];
+    for (int up = 0; up < 2; ++up) {
+      VecX lifted = q;
+      lifted[2] += (up ? 1 : -1) * magic::kGuideLift;
+      canLift[up] = sys.withinBounds(lifted) && space.cooperative().satisfied(lifted);
+    }
     for (double dpsi : turns)
       for (int dz : {-1, 0, 1})
         for (int dir : {1, -1}) {
           if (anyWalker && dir != (tr.backward ? -1 : 1)) continue;  // walkers go forward only
+          if (dz != 0 && !canLift[dz > 0]) continue;
           const Vec3 o = objectStep(q, dpsi, dir);
           const double z = q[2] + dz * magic::kGuideLift;
           const double gn = g + (Vec3(o.x(), o.y(), z) - q.head<3>()).norm() + 0.3 * std::abs(dpsi);
