@@ -13,12 +13,13 @@ namespace {
 // The arc-length table starts from uniform intervals in u and halves any interval on which 5-point
 // Gauss-Legendre disagrees with the sum over its halves by more than kLengthTolerance times the
 // control polygon's length: the speed |B'(u)| changes sharply in tight turns and has a kink at a cusp.
-constexpr int kTableIntervals = 16;
-constexpr double kLengthTolerance = 1e-13;
+constexpr int kTableIntervals = 8;
+constexpr double kLengthTolerance = 1e-11;
 constexpr int kMaxRefinement = 24;
-// Uniform samples in u when searching for the largest curvature.
-constexpr int kCurvatureSamples = 128;
-constexpr int kGoldenIterations = 60;
+// Uniform samples in u when searching for the largest curvature, and for the speed's extrema.
+constexpr int kCurvatureSamples = 32;
+constexpr int kSpeedSamples = 64;
+constexpr int kGoldenIterations = 45;
 constexpr int kNewtonIterations = 30;
 
 constexpr double kGaussNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
@@ -46,32 +47,33 @@ BezierPath::BezierPath(const std::array<Vec2, 4>& controlPoints) : p_(controlPoi
     addInterval(u0, u1, lengthBetween(u0, u1), tol, 0);
   }
 
+  // The largest |curvature|: golden-section search around every local maximum of a coarse sampling (a cubic's
+  // curvature has few of them, and a near-cusp peak is much narrower than a sample step).
   const int n = kCurvatureSamples;
-  int best = 0;
-  double bestK = -1;
-  for (int j = 0; j <= n; ++j) {
-    const double k = std::abs(curvatureAtParameter(double(j) / n));
-    if (k > bestK) bestK = k, best = j;
-  }
+  std::array<double, kCurvatureSamples + 1> k{};
+  for (int j = 0; j <= n; ++j) k[j] = std::abs(curvatureAtParameter(double(j) / n));
+  double bestK = *std::max_element(k.begin(), k.end());
   // A cusp (the tangent vanishes) can hide between samples, and on a straight back-and-forth the
   // curvature is zero on both sides of it. The speed is smallest where B'.B'' = 0, so look there.
   for (double u : speedExtrema()) bestK = std::max(bestK, std::abs(curvatureAtParameter(u)));
   if (std::isfinite(bestK)) {
-    // Golden-section search on the neighbouring samples: a near-cusp peak is much narrower than a step.
-    double lo = std::max(0.0, double(best - 1) / n), hi = std::min(1.0, double(best + 1) / n);
     const double g = (std::sqrt(5.0) - 1) / 2;
-    double u1 = hi - g * (hi - lo), u2 = lo + g * (hi - lo);
-    double k1 = std::abs(curvatureAtParameter(u1)), k2 = std::abs(curvatureAtParameter(u2));
-    for (int it = 0; it < kGoldenIterations; ++it) {
-      if (k1 > k2) {
-        hi = u2, u2 = u1, k2 = k1;
-        u1 = hi - g * (hi - lo), k1 = std::abs(curvatureAtParameter(u1));
-      } else {
-        lo = u1, u1 = u2, k1 = k2;
-        u2 = lo + g * (hi - lo), k2 = std::abs(curvatureAtParameter(u2));
+    for (int j = 0; j <= n; ++j) {
+      if ((j > 0 && k[j] < k[j - 1]) || (j < n && k[j] < k[j + 1])) continue;  // not a local maximum
+      double lo = std::max(0.0, double(j - 1) / n), hi = std::min(1.0, double(j + 1) / n);
+      double u1 = hi - g * (hi - lo), u2 = lo + g * (hi - lo);
+      double k1 = std::abs(curvatureAtParameter(u1)), k2 = std::abs(curvatureAtParameter(u2));
+      for (int it = 0; it < kGoldenIterations; ++it) {
+        if (k1 > k2) {
+          hi = u2, u2 = u1, k2 = k1;
+          u1 = hi - g * (hi - lo), k1 = std::abs(curvatureAtParameter(u1));
+        } else {
+          lo = u1, u1 = u2, k1 = k2;
+          u2 = lo + g * (hi - lo), k2 = std::abs(curvatureAtParameter(u2));
+        }
       }
+      bestK = std::max({bestK, k1, k2});
     }
-    bestK = std::max({bestK, k1, k2});
   }
   maxCurvature_ = bestK;
 }
@@ -111,14 +113,14 @@ std::vector<double> BezierPath::speedExtrema() const {
   const double c0 = d0_.dot(d1_), c1 = 2 * d0_.dot(d2_) + d1_.dot(d1_), c2 = 3 * d1_.dot(d2_), c3 = 2 * d2_.dot(d2_);
   const auto f = [&](double u) { return c0 + u * (c1 + u * (c2 + u * c3)); };
   std::vector<double> roots;
-  const int n = kCurvatureSamples;
+  const int n = kSpeedSamples;
   double u0 = 0, f0 = f(0);
   for (int j = 1; j <= n; ++j) {
     const double u1 = double(j) / n, f1 = f(u1);
     if (f0 == 0) roots.push_back(u0);
     else if (f0 * f1 < 0) {
       double lo = u0, hi = u1, flo = f0;
-      for (int it = 0; it < 60; ++it) {
+      for (int it = 0; it < 48; ++it) {  // to below 1e-16 of the sample step
         const double mid = (lo + hi) / 2, fm = f(mid);
         if (fm * flo > 0) lo = mid, flo = fm;
         else hi = mid;
