@@ -90,7 +90,7 @@ BodyWorld::BodyWorld(const Scene& scene, const Animation* around)
     for (int b = 0; b < m.numBodies(); ++b) chains[static_cast<int>(m.joint(b).group)].push_back(b);
     chainBodies_.push_back(std::move(chains));
     groups_.push_back(std::move(gs));
-    placed_.push_back(Placement{VecX(), Data(m), std::vector<char>(m.numJoints(), 0)});
+    placed_.push_back(Placement{VecX(), Data(m), std::vector<char>(m.numJoints(), 0), {}});
   }
   // A grasping hand touches the object by design, and so does the end of its forearm: the forearm's capsule
   // reaches the wrist centre, which sits a hand's half-thickness (1.5 cm) off the held surface, less than the
@@ -213,15 +213,14 @@ void BodyWorld::placeCharacter(int c, const VecX& q) {
   // Only the joints whose coordinates changed, and those below them, move: tuning changes an arm or the spine
   // and asks again. The products are forwardKinematics' own, so the poses are the same to the bit.
   const auto& joints = m.joints();
+  p.movedJoints.clear();
   for (int k = 0; k < m.numJoints(); ++k) {
     const Joint& j = joints[k];
     p.moved[k] = (j.parent >= 0 && p.moved[j.parent]) ||
                  !std::equal(q.data() + j.idxQ, q.data() + j.idxQ + j.nq, p.q.data() + j.idxQ);
-    if (!p.moved[k]) continue;
-    const Pose& parent = j.parent < 0 ? Pose::Identity() : p.data.bodyPoses[j.parent];
-    p.data.jointFrames[k] = parent * j.placement;
-    p.data.bodyPoses[k] = p.data.jointFrames[k] * j.motion(q.segment(j.idxQ, j.nq));
+    if (p.moved[k]) p.movedJoints.push_back(k);
   }
+  forwardKinematics(m, p.data, q, p.movedJoints);
   p.q = q;
   if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size(), p.moved.data());
   for (int b = 0; b < m.numBodies(); ++b)

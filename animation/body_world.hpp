@@ -77,7 +77,8 @@ private:
   struct Placement {
     VecX q;
     Data data;
-    std::vector<char> moved;  // per joint, in the last placement
+    std::vector<char> moved;      // per joint, in the last placement
+    std::vector<int> movedJoints;  // the same as a list
   };
   BodyWorld(const Scene& scene, const Animation* around);
   // The environment's triangles, only those near the region when `near`, only the others when not.

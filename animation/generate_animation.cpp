@@ -1,8 +1,11 @@
 #include "animation/generate_animation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <memory>
+#include <mutex>
 
 #include "animation/ik/human_arm_ik.hpp"
 #include "animation/ik/robot_ik.hpp"
@@ -16,6 +19,81 @@ namespace {
 
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// 64-bit digest of everything in a motion library that a locomotion controller reads.
+class Digest {
+public:
+  void add(const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (; bytes >= 8; p += 8, bytes -= 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p, 8);
+      mix(w);
+    }
+    std::uint64_t w = 0;
+    std::memcpy(&w, p, bytes);
+    mix(w ^ (std::uint64_t(bytes) << 56));
+  }
+  void add(double x) { add(&x, sizeof x); }
+  void add(const std::string& s) { add(s.data(), s.size()); }
+  std::uint64_t value() const { return h_; }
+
+private:
+  void mix(std::uint64_t w) {
+    h_ = (h_ ^ w) * 0x9E3779B97F4A7C15ULL;
+    h_ ^= h_ >> 29;
+  }
+  std::uint64_t h_ = 0xCBF29CE484222325ULL;
+};
+
+std::uint64_t digestOf(const std::vector<Clip>& library) {
+  Digest d;
+  for (const Clip& c : library) {
+    d.add(c.name);
+    d.add(c.frameTime);
+    for (const Skeleton::Joint& j : c.skeleton.joints) {
+      d.add(j.name);
+      d.add(double(j.parent));
+      d.add(j.offset.data(), sizeof(Vec3));
+      d.add(j.channels.data(), j.channels.size() * sizeof(Channel));
+      for (const Vec3& e : j.endSites) d.add(e.data(), sizeof(Vec3));
+    }
+    for (const Clip::Frame& f : c.frames) {
+      d.add(f.translations.data(), f.translations.size() * sizeof(Vec3));
+      d.add(f.rotations.data(), f.rotations.size() * sizeof(Quat));
+    }
+  }
+  return d.value();
+}
+
+// A controller's tables take 10 ms to prepare from the library's clips, five times what animating a 300-frame
+// trajectory takes; the same mannequin walks the same library again at every replanning, frame rate and run.
+// Kept by the library's digest, the mannequin (held, so that its address is not reused) and its scale.
+std::shared_ptr<const LocomotionController> controllerFor(const std::shared_ptr<const Character>& mannequin,
+                                                          const std::vector<Clip>& library, double ratio) {
+  struct Entry {
+    std::shared_ptr<const Character> mannequin;
+    double ratio = 1;
+    std::uint64_t digest = 0;
+    std::shared_ptr<const LocomotionController> controller;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> kept;  // most recently used last
+  const std::uint64_t digest = digestOf(library);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (kept[i].mannequin == mannequin && kept[i].ratio == ratio && kept[i].digest == digest) {
+        std::rotate(kept.begin() + i, kept.begin() + i + 1, kept.end());
+        return kept.back().controller;
+      }
+  }
+  auto controller = std::make_shared<const LocomotionController>(*mannequin, scaledLibrary(library, ratio));
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (kept.size() >= magic::kControllersKept) kept.erase(kept.begin());
+  kept.push_back({mannequin, ratio, digest, controller});
+  return controller;
 }
 
 }  // namespace
@@ -85,8 +163,8 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
       for (const VecX& q : traj.frames) pt.poses.push_back(sys.base(q, c));
       // The built-in library is on the 1.75 m mannequin; taller or shorter ones walk it scaled.
       const double ratio = library.empty() ? 1.0 : ch.height / magic::kLibraryStature;
-      const LocomotionController controller(ch, scaledLibrary(library, ratio));
-      LocomotionResult r = controller.animate(pt);
+      const auto controller = controllerFor(scene.characters[c].character, library, ratio);
+      LocomotionResult r = controller->animate(pt);
       frames = std::move(r.frames);
       report.footSlidingPerStep += r.report.sliding.mean;
       report.outsideHullFraction += r.report.outsideFraction;
@@ -118,6 +196,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
     else robot = std::make_unique<RobotIK>(ch.model, *arm);
     IkOptions opt;
     Data d(ch.model);
+    const std::vector<int> toHand = ch.model.chainTo(ch.model.frames()[arm->effector].body);
     const Shrug shrug = human ? shrugOf(ch, *arm) : Shrug{};
     for (int k = 0; k < n; ++k) {
       VecX& q = anim.characters[c][k];
@@ -142,7 +221,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
       } else {
         ++report.ikFailures;
         }
-      forwardKinematics(ch.model, d, q);
+      forwardKinematics(ch.model, d, q, toHand);  // the closure needs the hand only
       const Pose reached = framePose(ch.model, d, arm->effector);
       report.closureErrorMax = std::max(report.closureErrorMax, (reached.translation() - target.translation()).norm());
       report.closureAngleMax =

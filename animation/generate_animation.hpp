@@ -20,6 +20,8 @@ constexpr double kLibraryStature = 1.75;
 /// When a mannequin's arm can't reach, the clavicle is lifted in this many steps of its range (the first that
 /// reaches is kept).
 constexpr int kShrugSteps = 4;
+/// Prepared locomotion controllers remembered across calls (mannequins x libraries x statures).
+constexpr std::size_t kControllersKept = 8;
 }  // namespace magic
 
 struct GenerateReport {

@@ -15,6 +15,17 @@ void forwardKinematics(const Model& model, Data& data, const VecX& q, const Pose
   }
 }
 
+void forwardKinematics(const Model& model, Data& data, const VecX& q, const std::vector<int>& joints,
+                       const Pose& base) {
+  assert(q.size() == model.nq());
+  for (int k : joints) {
+    const Joint& j = model.joint(k);
+    const Pose& parent = j.parent < 0 ? base : data.bodyPoses[j.parent];
+    data.jointFrames[k] = parent * j.placement;
+    data.bodyPoses[k] = data.jointFrames[k] * j.motion(q.segment(j.idxQ, j.nq));
+  }
+}
+
 Pose framePose(const Model& model, const Data& data, int frame) {
   const Frame& f = model.frames().at(frame);
   return data.bodyPoses[f.body] * f.placement;

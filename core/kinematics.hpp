@@ -7,6 +7,11 @@ namespace porter {
 /// Fills data.jointFrames and data.bodyPoses for configuration q (size model.nq()), the root placed in `base`.
 void forwardKinematics(const Model& model, Data& data, const VecX& q, const Pose& base = Pose::Identity());
 
+/// The same for the joints in `joints` only (increasing indices, each joint's parent listed before it, as in the
+/// union of Model::chainTo lists): their entries of data are written with the same products, the others kept.
+void forwardKinematics(const Model& model, Data& data, const VecX& q, const std::vector<int>& joints,
+                       const Pose& base = Pose::Identity());
+
 /// World pose of a frame after forwardKinematics.
 Pose framePose(const Model& model, const Data& data, int frame);
 

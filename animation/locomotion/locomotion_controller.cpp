@@ -485,14 +485,29 @@ LocomotionResult LocomotionController::animate(const PlanarTrajectory& traj) con
   return out;
 }
 
+namespace {
+
+// The joints from the root to the bodies of `frames` (parent first): all that the feet's poses need.
+std::vector<int> jointsTo(const Model& model, const std::vector<int>& frames) {
+  std::vector<int> joints;
+  for (int f : frames)
+    for (int j : model.chainTo(model.frames()[f].body)) joints.push_back(j);
+  std::sort(joints.begin(), joints.end());
+  joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
+  return joints;
+}
+
+}  // namespace
+
 void liftAboveGround(const Model& model, const VecX& rest, std::vector<VecX>& frames) {
   std::vector<int> feet;
   for (const char* f : {"l_heel", "l_toe", "r_heel", "r_toe"})
     if (model.frameIndex(f) >= 0) feet.push_back(model.frameIndex(f));
   if (feet.empty() || frames.empty()) return;
+  const std::vector<int> legs = jointsTo(model, feet);
   Data data(model);
   auto lowest = [&](const VecX& q) {
-    forwardKinematics(model, data, q);
+    forwardKinematics(model, data, q, legs);
     double z = 1e300;
     for (int f : feet) z = std::min(z, framePose(model, data, f).translation().z());
     return z;
@@ -537,9 +552,10 @@ FootSliding measureFootSliding(const Model& model, const std::vector<VecX>& fram
       throw Error(std::string("measureFootSliding: the model has no frame '") + names[i] + "'");
   const size_t n = frames.size();
   std::vector<std::array<Vec3, 4>> pts(n);
+  const std::vector<int> legs = jointsTo(model, {ids[0], ids[1], ids[2], ids[3]});
   Data data(model);
   for (size_t k = 0; k < n; ++k) {
-    forwardKinematics(model, data, frames[k]);
+    forwardKinematics(model, data, frames[k], legs);
     for (int i = 0; i < 4; ++i) pts[k][size_t(i)] = framePose(model, data, ids[i]).translation();
   }
   FootSliding out;

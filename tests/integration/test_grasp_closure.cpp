@@ -164,3 +164,24 @@ TEST(GraspFeasibility, RefusesAConfigurationSizeOfAnotherScene) {
   const GraspFeasibility f(s, library());
   EXPECT_THROW(f(VecX::Zero(3)), Error);
 }
+
+TEST(GenerateAnimation, RemembersItsControllersForTheSameLibraryOnly) {
+  const Scene s = scene("office");
+  PathPlanningOptions o;
+  o.seed = 1;
+  PathPlanning plan(s, o);
+  plan.learn();
+  ASSERT_TRUE(plan.computePath()) << plan.reason();
+  const Trajectory& t = plan.sample();
+  GenerateReport rep;
+  const Animation a = generateAnimation(plan.space().system(), t, library(), rep);
+  const Animation again = generateAnimation(plan.space().system(), t, library(), rep);
+  const Animation other = generateAnimation(plan.space().system(), t, scaledLibrary(library(), 1.02), rep);
+  ASSERT_EQ(a.numFrames(), again.numFrames());
+  bool differs = false;
+  for (int k = 0; k < a.numFrames(); ++k) {
+    EXPECT_TRUE(a.characters[0][k] == again.characters[0][k]) << k;
+    differs = differs || a.characters[0][k] != other.characters[0][k];
+  }
+  EXPECT_TRUE(differs) << "another library must not reuse the first one's controller";
+}

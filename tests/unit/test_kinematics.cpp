@@ -134,3 +134,19 @@ TEST(Kinematics, MannequinJacobianAtHand) {
     checkJacobian(c.model, q, c.model.bodyIndex("l_hand"), Vec3(0.07, 0, -0.015));
   }
 }
+
+TEST(Kinematics, ChainOnlyGivesTheSamePosesToTheBit) {
+  const Character c = loadBuiltinCharacter("mannequin");
+  Rng rng(4);
+  const VecX q = c.model.interpolate(c.rest, c.model.sample(rng), 0.5);
+  Data full(c.model), part(c.model);
+  forwardKinematics(c.model, full, q);
+  const int hand = c.model.bodyIndex("r_hand");
+  const std::vector<int> chain = c.model.chainTo(hand);
+  forwardKinematics(c.model, part, q, chain);
+  for (int k : chain) {
+    EXPECT_TRUE(part.bodyPoses[k].matrix() == full.bodyPoses[k].matrix()) << k;
+    EXPECT_TRUE(part.jointFrames[k].matrix() == full.jointFrames[k].matrix()) << k;
+  }
+  EXPECT_TRUE(part.bodyPoses[c.model.bodyIndex("l_hand")].isApprox(Pose::Identity(), 0));  // not on the chain
+}
