@@ -74,7 +74,8 @@ BlockOutcome tuneWhole(BodyWorld& world, Animation& anim, const CollisionBlock& 
     }
     WarpResult w = solveWarp(p);  // case 1 of §5.3: the chain still collides somewhere, draw again
     if (!w.ok) {
-      if (out.badFrame < 0) out.badFrame = w.badFrame;
+      if (out.badFrame < 0) out.badFrame = w.badFrame;  // the first failure's, examined in frame order
+      rememberFailure(p, w);
       continue;
     }
     double cost = 0;

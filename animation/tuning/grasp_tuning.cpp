@@ -194,6 +194,7 @@ bool GraspTuner::tuneFrames(int first, int last, const Sampler& sample, const Ch
     if (!sample(cand)) continue;
     s_ = cand;
     WarpResult w = solveWarp(p);  // case 1 of §5.3: still colliding somewhere, draw again
+    rememberFailure(p, w);
     if (!w.ok) continue;
     ++found;
     // Fewest frames left colliding first, then the smallest deviation.

@@ -37,9 +37,34 @@ std::vector<double> spreadProfile(const std::vector<double>& req, const std::fun
   return a;
 }
 
+void rememberFailure(WarpProblem& p, const WarpResult& w) {
+  if (w.ok || w.badFrame < 0) return;
+  std::vector<int>& h = p.hardFrames;
+  h.erase(std::remove(h.begin(), h.end(), w.badFrame), h.end());
+  h.insert(h.begin(), w.badFrame);
+  if (h.size() > std::size_t(magic::kHardFramesKept)) h.resize(magic::kHardFramesKept);
+}
+
+namespace {
+
+// Frames lo..hi, p.hardFrames among them first.
+std::vector<int> examinationOrder(const WarpProblem& p, int lo, int hi) {
+  std::vector<int> order;
+  order.reserve(std::max(0, hi - lo + 1));
+  for (int k : p.hardFrames)
+    if (k >= lo && k <= hi && std::find(order.begin(), order.end(), k) == order.end()) order.push_back(k);
+  const std::size_t hard = order.size();
+  for (int k = lo; k <= hi; ++k)
+    if (std::find(order.begin(), order.begin() + hard, k) == order.begin() + hard) order.push_back(k);
+  return order;
+}
+
+}  // namespace
+
 WarpResult solveWarp(const WarpProblem& p) {
   WarpResult r;
   const int n = p.numFrames;
+  const std::vector<int> block = examinationOrder(p, p.first, p.last), all = examinationOrder(p, 0, n - 1);
   std::vector<double> req(n, 0.0);
   std::vector<double> checked(n, -1.0);  // the alpha each frame was last found acceptable at
   r.unsolved.assign(n, false);
@@ -47,12 +72,12 @@ WarpResult solveWarp(const WarpProblem& p) {
   // Case 1 of §5.3: the modified block itself (alpha = 1) must be free of collisions on the chain, or the
   // candidate is rejected before any warping; one check per frame.
   int failsAtOne = 0;
-  for (int k = p.first; k <= p.last && p.requireFullBlend; ++k)
-    if (!p.feasible(k, 1.0) && ++failsAtOne > maxUnsolved) {
+  for (std::size_t i = 0; i < block.size() && p.requireFullBlend; ++i)
+    if (const int k = block[i]; !p.feasible(k, 1.0) && ++failsAtOne > maxUnsolved) {
       r.badFrame = k;
       return r;
     }
-  for (int k = p.first; k <= p.last; ++k) {
+  for (const int k : block) {
     // Frames inside the block that are already free (between two contacts) need no blend of their own.
     if (p.feasible(k, 0.0)) {
       checked[k] = 0;
@@ -82,7 +107,7 @@ WarpResult solveWarp(const WarpProblem& p) {
   for (int pass = 0; pass < magic::kWarpPasses; ++pass) {
     r.alpha = spreadProfile(req, slope);
     bool raised = false;
-    for (int k = 0; k < n; ++k) {
+    for (const int k : all) {
       const double a = r.alpha[k];
       if (a <= 0 || a == checked[k] || r.unsolved[k]) continue;
       if (p.feasible(k, a) || (p.mayStayColliding && (k < p.first || k > p.last) && p.mayStayColliding(k))) {

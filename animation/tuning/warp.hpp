@@ -14,6 +14,7 @@ constexpr int kAlphaSteps = 16;      ///< coarse scan of alpha in [0, 1] before 
 constexpr int kAlphaBisections = 4;  ///< refinement of the first collision-free alpha: 1/256
 constexpr double kAlphaMargin = 1.0 / 32;  ///< pushed past the contact when that stays free (clearance)
 constexpr int kWarpPasses = 8;       ///< rounds of "check the spread profile, raise where it collides"
+constexpr int kHardFramesKept = 4;   ///< failure frames a warp examines first
 }  // namespace magic
 
 struct WarpProblem {
@@ -35,6 +36,10 @@ struct WarpProblem {
   /// Frames outside the block that may stay colliding under the spread profile (the other half of a block split
   /// in two, tuned next); empty: none.
   std::function<bool(int k)> mayStayColliding;
+  /// Frames to examine before the others, most recent failure first (rememberFailure): where the last candidates
+  /// failed, the next one most likely fails too. Every frame's answer is its own, so the order changes nothing
+  /// but how soon a failing candidate is given up (and which of its bad frames is reported).
+  std::vector<int> hardFrames;
 };
 
 struct WarpResult {
@@ -54,6 +59,9 @@ struct BlockOutcome {
   int attempts = 0;                         ///< random candidates drawn
   std::string reason;
 };
+
+/// Puts w's bad frame (when it failed) first in p.hardFrames, keeping the few most recent.
+void rememberFailure(WarpProblem& p, const WarpResult& w);
 
 /// Smallest acceptable alpha in [from, 1] at frame k, or a negative value when there is none.
 double minFeasibleAlpha(const WarpProblem& p, int k, double from);
