@@ -49,6 +49,15 @@ std::string sceneFile(const std::string& s) {
   return dataDir() + "/scenes/" + s + ".json";
 }
 
+/// 1/100 of the paper's learning plus path time, the goal of issue "Stage I".
+double stageOneTargetSeconds(const std::string& scene) {
+  if (scene == "office") return 0.022;
+  if (scene == "factory") return 0.380;
+  if (scene == "columns") return 0.150;
+  if (scene == "living_room") return 0.065;
+  return 0;
+}
+
 /// 1/100 of the paper's learning plus total (Tables II–V), the goal of issue "Stage III and the whole pipeline".
 double targetSeconds(const std::string& scene) {
   if (scene == "office") return 0.055;
@@ -61,6 +70,7 @@ double targetSeconds(const std::string& scene) {
 struct Row {
   Stat frames, learn, path, traj, loco, manip, residual, total, nodes, checks, before, after, retries, animRate;
   Stat collisionS, collisionTests, filterS, filterTests, steerS, cacheHits;  // stage I's validity profile
+  Stat guideS, guideExpansions, stageOne;  // the lattice guide; learn + path (issue 3's measure)
   int ok = 0;
 };
 
@@ -77,10 +87,13 @@ void addRun(Row& row, animation::Pipeline& pipe, bool ok, int characters) {
   row.filterTests.add(static_cast<double>(vp.filterTests));
   row.steerS.add(vp.steerSeconds);
   row.cacheHits.add(static_cast<double>(vp.pointCacheHits + vp.motionCacheHits));
+  row.guideS.add(pipe.planning().times().guide);
+  row.guideExpansions.add(pipe.planning().times().guideExpansions);
   if (pipe.stage() < animation::PipelineStage::Animated) return;
   const double frames = static_cast<double>(pipe.planning().trajectory().frames.size());
   row.frames.add(frames);
   row.path.add(t.path);
+  row.stageOne.add(t.learn + t.path);
   row.traj.add(t.trajectory);
   row.loco.add(t.locomotion);
   row.manip.add(t.manipulation);
@@ -118,7 +131,9 @@ nlohmann::json rowJson(const Row& r) {
           {"slowest_stage", slowest(r)},
           {"profile", {{"collision_s", r.collisionS.json()}, {"collision_tests", r.collisionTests.json()},
                        {"filter_s", r.filterS.json()}, {"filter_tests", r.filterTests.json()},
-                       {"steer_s", r.steerS.json()}, {"cache_hits", r.cacheHits.json()}}}};
+                       {"steer_s", r.steerS.json()}, {"cache_hits", r.cacheHits.json()},
+                       {"guide_s", r.guideS.json()}, {"guide_expansions", r.guideExpansions.json()}}},
+          {"learn_plus_path_s", r.stageOne.json()}};
 }
 
 }  // namespace
@@ -175,7 +190,11 @@ int runBench(const std::vector<std::string>& args) {
           std::ostringstream p;
           p << scene.name << " " << pl << " (all stages, " << fps[0] << " fps): collision tests " << num(row.collisionTests)
             << " in " << ms(row.collisionS) << " ms, grasp filter " << num(row.filterTests) << " in " << ms(row.filterS)
-            << " ms, steering " << ms(row.steerS) << " ms, cache hits " << num(row.cacheHits);
+            << " ms, steering " << ms(row.steerS) << " ms, cache hits " << num(row.cacheHits) << "; guide "
+            << ms(row.guideS) << " ms in " << num(row.guideExpansions) << " expansions; learn + path "
+            << ms(row.stageOne) << " ms";
+          if (const double t1 = stageOneTargetSeconds(scene.name); t1 > 0)
+            p << " (target " << static_cast<int>(t1 * 1e3) << ")";
           profiles.push_back(p.str());
         }
         nlohmann::json j = rowJson(row);

@@ -80,7 +80,10 @@ int runPlan(const std::vector<std::string>& args) {
                        {"edges", rm.numEdges()},
                        {"loaded", plan.roadmapLoaded()}};
   const animation::PipelineTimes& t = pipe.times();
-  report["stages"] = {{"learn", {{"seconds", t.learn}}},
+  report["stages"] = {{"learn",
+                       {{"seconds", t.learn},
+                        {"guide_seconds", plan.times().guide},  // the lattice guide's share (and replanning's)
+                        {"guide_expansions", plan.times().guideExpansions}}},
                       {"path", {{"seconds", t.path}}},
                       {"trajectory", {{"seconds", t.trajectory}}}};
   report["reduced_dofs"] = plan.space().dimension();

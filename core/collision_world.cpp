@@ -496,8 +496,36 @@ struct Group {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< world bounds of all parts
   bool enabled = true;
   bool dirty = true;
+  /// Every part's bounds in the group's frame, and that box moved to the world (looser than lo..hi, and placing
+  /// a hundred parts costs a hundred pose products: a query whose box meets nothing needn't place any).
+  Vec3 localLo = Vec3::Zero(), localHi = Vec3::Zero();
+  std::vector<AabbPair> partBounds;  ///< each part's bounds in the group's frame
+  Vec3 looseLo = Vec3::Zero(), looseHi = Vec3::Zero();
+  bool looseDirty = true;
   std::unique_ptr<btCompoundShape> compound;   ///< for Bullet's algorithms (allContacts)
   std::unique_ptr<btCollisionObject> object;
+
+  void finishParts() {
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const Placed q(parts[i], parts[i].local);
+      partBounds.push_back({q.lo, q.hi});
+      localLo = i == 0 ? q.lo : localLo.cwiseMin(q.lo);
+      localHi = i == 0 ? q.hi : localHi.cwiseMax(q.hi);
+    }
+  }
+
+  /// World bounds holding every part: the exact ones when placed already, else the loose ones.
+  void bounds(Vec3& blo, Vec3& bhi) {
+    if (!dirty) {
+      blo = lo, bhi = hi;
+      return;
+    }
+    if (looseDirty) {
+      looseDirty = false;
+      std::tie(looseLo, looseHi) = movedBox(pose, localLo, localHi);
+    }
+    blo = looseLo, bhi = looseHi;
+  }
 
   void update() {
     if (!dirty) return;
@@ -707,6 +735,7 @@ struct CollisionWorld::Impl {
       g.parts.push_back(p);
       g.compound->addChildShape(bt(s.offset), bs);
     }
+    g.finishParts();
     g.object = std::make_unique<btCollisionObject>();
     g.object->setCollisionShape(g.compound.get());
     groups.push_back(std::move(g));
@@ -716,17 +745,21 @@ struct CollisionWorld::Impl {
 
   bool vsEnvironment(Group& g) {
     if (envDirty) finalize();
-    if (!g.enabled || env->empty()) return false;
-    g.update();
-    if (g.placed.empty() || !overlaps(g.lo, g.hi, env->lo, env->hi)) return false;
-    if (g.placed.size() > 1) {
+    if (!g.enabled || env->empty() || g.parts.empty()) return false;
+    Vec3 blo, bhi;
+    g.bounds(blo, bhi);
+    if (!overlaps(blo, bhi, env->lo, env->hi)) return false;
+    if (g.parts.size() > 1) {
       // Many parts (a piano of a hundred boxes): one walk for the whole group's box first; usually it finds no
-      // triangle at all, or a few that each part then meets only where their boxes overlap.
+      // triangle at all (then no part is placed), or a few that each part then meets only where their boxes
+      // overlap.
       near.clear();
-      const bool crowded = env->walk(g.lo, g.hi, [&](int i) {
+      const bool crowded = env->walk(blo, bhi, [&](int i) {
         near.push_back(i);
         return near.size() > magic::kGroupCandidates;
       });
+      if (!crowded && near.empty()) return false;
+      g.update();
       if (!crowded) {
         const Vec3 s = Vec3::Constant(magic::kAabbSlack);
         for (int i : near) {
@@ -739,6 +772,7 @@ struct CollisionWorld::Impl {
         return false;
       }
     }
+    g.update();
     for (const Placed& q : g.placed)
       if (placedVsSoup(q, *env)) return true;
     return false;
@@ -747,10 +781,30 @@ struct CollisionWorld::Impl {
   bool vsGroup(GroupId ia, GroupId ib) {
     if (ia == ib || isIgnored(ia, ib)) return false;
     Group &a = groups[ia], &b = groups[ib];
-    if (!a.enabled || !b.enabled) return false;
+    if (!a.enabled || !b.enabled || a.parts.empty() || b.parts.empty()) return false;
+    Vec3 alo, ahi, blo, bhi;
+    a.bounds(alo, ahi);
+    b.bounds(blo, bhi);
+    if (!overlaps(alo, ahi, blo, bhi)) return false;
+    // A many-part group not placed yet (the piano beside its carriers' bounds): only its parts whose boxes meet
+    // the other group's box, taken into its frame, are placed.
+    for (Group* many : {&a, &b}) {
+      Group& few = many == &a ? b : a;
+      if (!many->dirty || many->parts.size() <= few.parts.size() || many->parts.size() < 2) continue;
+      few.update();
+      const auto [llo, lhi] = movedBox(many->pose.inverse(), few.lo, few.hi);
+      for (std::size_t i = 0; i < many->parts.size(); ++i) {
+        if (!overlaps(many->partBounds[i].first, many->partBounds[i].second, llo, lhi)) continue;
+        const Placed qm(many->parts[i], many->pose * many->parts[i].local);
+        if (!overlaps(qm.lo, qm.hi, few.lo, few.hi)) continue;
+        for (const Placed& qf : few.placed)
+          if (many == &a ? placedVsPlaced(qm, qf) : placedVsPlaced(qf, qm)) return true;
+      }
+      return false;
+    }
     a.update();
     b.update();
-    if (a.placed.empty() || b.placed.empty() || !overlaps(a.lo, a.hi, b.lo, b.hi)) return false;
+    if (!overlaps(a.lo, a.hi, b.lo, b.hi)) return false;
     for (const Placed& qa : a.placed) {
       if (!overlaps(qa.lo, qa.hi, b.lo, b.hi)) continue;
       for (const Placed& qb : b.placed)
@@ -798,6 +852,7 @@ void CollisionWorld::setPose(GroupId g, const Pose& pose) {
   Group& gr = impl_->group(g);
   gr.pose = pose;
   gr.dirty = true;
+  gr.looseDirty = true;
 }
 
 const Pose& CollisionWorld::pose(GroupId g) const { return impl_->group(g).pose; }

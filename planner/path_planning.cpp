@@ -60,7 +60,10 @@ void PathPlanning::learn(const StopFn& stop, const std::function<void(double)>& 
     loaded_ = true;
   } else {
     // The lattice guide first: it tells the sampler where the narrow passages are.
+    const auto g0 = std::chrono::steady_clock::now();
     guide_ = findGuidePath(*space_);
+    times_.guide = secondsSince(g0);
+    times_.guideExpansions = guide_.expansions;
     if (guide_.found) {
       space_->setGuide(guide_.configurations);
       planner_->seed(guide_.configurations);
@@ -165,7 +168,10 @@ int PathPlanning::avoid(const VecX& q) {
 
 bool PathPlanning::reguide() {
   changedSinceGuide_ = false;
+  const auto g0 = std::chrono::steady_clock::now();
   GuidePath g = findGuidePath(*space_);  // the space's filter keeps away from every marked place (avoid())
+  times_.guide += secondsSince(g0);
+  times_.guideExpansions += g.expansions;
   if (!g.found) return false;
   guide_ = std::move(g);
   space_->setGuide(guide_.configurations);

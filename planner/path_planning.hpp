@@ -34,6 +34,8 @@ struct PathPlanningOptions {
 
 struct PathPlanningTimes {
   double learn = 0, path = 0, trajectory = 0;  ///< seconds
+  double guide = 0;        ///< seconds of learn (and of path, after a failure) spent on the lattice guide
+  int guideExpansions = 0;  ///< lattice states the guide searches expanded
 };
 
 class PathPlanning {

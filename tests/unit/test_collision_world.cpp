@@ -374,3 +374,48 @@ TEST(CollisionWorld, RebuildsAfterMoreStatic) {
   EXPECT_TRUE(w.collidesWithEnvironment(s));
   EXPECT_EQ(w.staticPolygonCount(), 24u);
 }
+
+TEST(CollisionWorld, ManyPartGroupAnswersAsItsPartsDo) {
+  // A group of many parts (a piano of boxes) is placed lazily: only when its box meets something, and against
+  // a smaller group only the parts near it. The answers must be those of its parts asked one by one.
+  Rng rng(23);
+  TriangleMesh env = floorGrid(8);
+  env.append(sphereMesh(0.5, 16, 8), makePose(Vec3(1, 0, 0.8)));
+  std::vector<Shape> parts;
+  for (int i = 0; i < 40; ++i) {
+    Shape s = randomPrimitive(rng);
+    s.offset = makePose(Vec3(rng.uniform(-0.8, 0.8), rng.uniform(-0.4, 0.4), rng.uniform(-0.2, 0.2)));
+    parts.push_back(s);
+  }
+  CollisionWorld w;
+  w.addStatic(env);
+  const GroupId many = w.addGroup(parts);
+  const GroupId other = w.addGroup({makeBox(Vec3(0.2, 0.2, 0.5))});
+  CollisionWorld ref;
+  ref.addStatic(env);
+  std::vector<GroupId> single;
+  for (const Shape& s : parts) single.push_back(ref.addGroup({s}));
+  const GroupId refOther = ref.addGroup({makeBox(Vec3(0.2, 0.2, 0.5))});
+  int hitsEnv = 0, hitsPair = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Pose pm = randomPose(rng, 1.5), po = randomPose(rng, 1.5);
+    w.setPose(many, pm);
+    w.setPose(other, po);
+    ref.setPose(refOther, po);
+    bool env1 = false, pair1 = false;
+    for (GroupId g : single) {
+      ref.setPose(g, pm);
+      env1 = env1 || ref.collidesWithEnvironment(g);
+      pair1 = pair1 || ref.collides(g, refOther);
+    }
+    // Both orders of the pair query, and the environment query before and after the group was placed.
+    EXPECT_EQ(w.collides(other, many), pair1) << trial;
+    EXPECT_EQ(w.collidesWithEnvironment(many), env1) << trial;
+    EXPECT_EQ(w.collides(many, other), pair1) << trial;
+    hitsEnv += env1;
+    hitsPair += pair1;
+  }
+  EXPECT_GT(hitsEnv, 30);
+  EXPECT_GT(hitsPair, 30);
+  EXPECT_LT(hitsPair, 270);
+}
