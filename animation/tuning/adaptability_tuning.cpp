@@ -62,6 +62,14 @@ BlockOutcome tuneWhole(BodyWorld& world, Animation& anim, const CollisionBlock& 
     return options.maxJointSpeed / (anim.fps * d);
   };
 
+  // The deviation from the original motion, summed over the frames the warp touches.
+  p.cost = [&](const std::vector<double>& alpha, int) {
+    double cost = 0;
+    for (int k = 0; k < n; ++k)
+      if (alpha[k] > 0)
+        for (int i : coords) cost += std::pow(alpha[k] * (target[i] - original[k][i]), 2);
+    return cost;
+  };
   double bestCost = std::numeric_limits<double>::infinity();
   WarpResult best;
   VecX bestTarget;
@@ -73,16 +81,18 @@ BlockOutcome tuneWhole(BodyWorld& world, Animation& anim, const CollisionBlock& 
       target.segment(jt.idxQ, jt.nq) = jt.sample(rng);
     }
     WarpResult w = solveWarp(p);  // case 1 of §5.3: the chain still collides somewhere, draw again
+    if (w.dominated) {  // dearer than the best: compared, and lost
+      if (++feasibleCandidates >= magic::kAdaptabilityCandidates) break;
+      continue;
+    }
     if (!w.ok) {
       if (out.badFrame < 0) out.badFrame = w.badFrame;  // the first failure's, examined in frame order
       rememberFailure(p, w);
       continue;
     }
-    double cost = 0;
-    for (int k = w.lo; k <= w.hi; ++k)
-      for (int i : coords) cost += std::pow(w.alpha[k] * (target[i] - original[k][i]), 2);
+    const double cost = p.cost(w.alpha, w.numUnsolved);
     if (cost < bestCost) {
-      bestCost = cost;
+      bestCost = p.giveUpAt = cost;
       best = std::move(w);
       bestTarget = target;
     }

@@ -183,6 +183,12 @@ bool GraspTuner::tuneFrames(int first, int last, const Sampler& sample, const Ch
     return check();
   };
   p.slope = [&](int) { return options_.maxJointSpeed / (anim_.fps * std::max(1e-9, s_.amplitude())); };
+  // Fewest frames left colliding first, then the smallest deviation.
+  p.cost = [&](const std::vector<double>& alpha, int unsolved) {
+    double cost = 1e6 * unsolved;
+    for (double a : alpha) cost += std::pow(a * s_.amplitude(), 2);
+    return cost;
+  };
   double bestCost = std::numeric_limits<double>::infinity();
   WarpResult best;
   LoopSample bestSample;
@@ -195,13 +201,13 @@ bool GraspTuner::tuneFrames(int first, int last, const Sampler& sample, const Ch
     s_ = cand;
     WarpResult w = solveWarp(p);  // case 1 of §5.3: still colliding somewhere, draw again
     rememberFailure(p, w);
+    // One that would cost more than the best counts among the compared: the comparison is what it lost.
+    if (w.dominated) ++found;
     if (!w.ok) continue;
     ++found;
-    // Fewest frames left colliding first, then the smallest deviation.
-    double cost = 1e6 * w.numUnsolved;
-    for (int k = w.lo; k <= w.hi; ++k) cost += std::pow(w.alpha[k] * s_.amplitude(), 2);
+    const double cost = p.cost(w.alpha, w.numUnsolved);
     if (cost < bestCost) {
-      bestCost = cost;
+      bestCost = p.giveUpAt = cost;
       best = std::move(w);
       bestSample = s_;
     }

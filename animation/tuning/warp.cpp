@@ -69,6 +69,18 @@ WarpResult solveWarp(const WarpProblem& p) {
   std::vector<double> checked(n, -1.0);  // the alpha each frame was last found acceptable at
   r.unsolved.assign(n, false);
   const int maxUnsolved = static_cast<int>(p.maxUnsolvedFraction * (p.last - p.first + 1));
+  // Slopes are evaluated once: they depend on the frame, not on the profile.
+  std::vector<double> slopes(std::max(0, n - 1));
+  for (int k = 0; k + 1 < n; ++k) slopes[k] = std::max(1e-6, p.slope(k));
+  const auto slope = [&](int k) { return slopes[k]; };
+  // The final profile is at least the spread of what is required so far, and costs at least as much: once that
+  // reaches what the caller already has, the candidate can only lose.
+  const auto dominated = [&](const std::vector<double>& profile) {
+    if (!p.cost || !(p.cost(profile, r.numUnsolved) >= p.giveUpAt)) return false;
+    r.dominated = true;
+    r.badFrame = -1;
+    return true;
+  };
   // Case 1 of §5.3: the modified block itself (alpha = 1) must be free of collisions on the chain, or the
   // candidate is rejected before any warping; one check per frame.
   int failsAtOne = 0;
@@ -77,7 +89,9 @@ WarpResult solveWarp(const WarpProblem& p) {
       r.badFrame = k;
       return r;
     }
+  int examined = 0;
   for (const int k : block) {
+    if (++examined % magic::kDominanceEvery == 0 && p.cost && dominated(spreadProfile(req, slope))) return r;
     // Frames inside the block that are already free (between two contacts) need no blend of their own.
     if (p.feasible(k, 0.0)) {
       checked[k] = 0;
@@ -100,12 +114,9 @@ WarpResult solveWarp(const WarpProblem& p) {
     r.badFrame = p.first;
     return r;
   }
-  // Slopes are evaluated once: they depend on the frame, not on the profile.
-  std::vector<double> slopes(std::max(0, n - 1));
-  for (int k = 0; k + 1 < n; ++k) slopes[k] = std::max(1e-6, p.slope(k));
-  const auto slope = [&](int k) { return slopes[k]; };
   for (int pass = 0; pass < magic::kWarpPasses; ++pass) {
     r.alpha = spreadProfile(req, slope);
+    if (dominated(r.alpha)) return r;
     bool raised = false;
     for (const int k : all) {
       const double a = r.alpha[k];

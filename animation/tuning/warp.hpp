@@ -4,6 +4,7 @@
 // as small as still collision-free, then spread over the neighbouring frames so that it never changes faster
 // than the joint-speed bound allows (the chain leaves and regains its posture smoothly, no jumps).
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ constexpr int kAlphaBisections = 4;  ///< refinement of the first collision-free
 constexpr double kAlphaMargin = 1.0 / 32;  ///< pushed past the contact when that stays free (clearance)
 constexpr int kWarpPasses = 8;       ///< rounds of "check the spread profile, raise where it collides"
 constexpr int kHardFramesKept = 4;   ///< failure frames a warp examines first
+constexpr int kDominanceEvery = 8;   ///< block frames examined between two looks at the cost so far
 }  // namespace magic
 
 struct WarpProblem {
@@ -40,6 +42,12 @@ struct WarpProblem {
   /// failed, the next one most likely fails too. Every frame's answer is its own, so the order changes nothing
   /// but how soon a failing candidate is given up (and which of its bad frames is reported).
   std::vector<int> hardFrames;
+  /// What the caller minimises over candidates for a profile (size numFrames) with that many frames left
+  /// unsolved; it must not decrease when an alpha or the count grows. A warp whose profile so far already
+  /// costs giveUpAt can only end dearer: it stops, not ok, with `dominated` (the cheapest candidate is kept
+  /// either way). Empty: never.
+  std::function<double(const std::vector<double>& alpha, int numUnsolved)> cost;
+  double giveUpAt = std::numeric_limits<double>::infinity();
 };
 
 struct WarpResult {
@@ -49,6 +57,7 @@ struct WarpResult {
   int badFrame = -1;          ///< on failure: a frame with no acceptable alpha
   std::vector<bool> unsolved;  ///< size numFrames: block frames left colliding (maxUnsolvedFraction > 0)
   int numUnsolved = 0;
+  bool dominated = false;  ///< given up as dearer than WarpProblem::giveUpAt (badFrame -1)
 };
 
 /// What one tuning method did with one block.

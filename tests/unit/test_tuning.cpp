@@ -8,6 +8,7 @@
 #include "animation/ik/human_arm_ik.hpp"
 #include "animation/residual_collisions.hpp"
 #include "animation/tuning.hpp"
+#include "animation/tuning/warp.hpp"
 #include "core/character.hpp"
 #include "core/kinematics.hpp"
 
@@ -287,4 +288,53 @@ TEST(Tuning, ArmsHangingAtTheSidesAreNotResidualCollisions) {
       found = world.bodiesCollide(0, upper, legs);
     }
   EXPECT_TRUE(found);
+}
+
+// The warp on its own: frames 10-14 of 30 need alpha >= 0.5, every other frame is free.
+TEST(Warp, GivesUpACandidateDearerThanTheBest) {
+  tuning::WarpProblem p;
+  p.numFrames = 30;
+  p.first = 10;
+  p.last = 14;
+  p.feasible = [](int k, double a) { return k < 10 || k > 14 || a >= 0.5; };
+  p.slope = [](int) { return 0.1; };
+  p.cost = [](const std::vector<double>& alpha, int) {
+    double c = 0;
+    for (double a : alpha) c += a;
+    return c;
+  };
+  const tuning::WarpResult clear = tuning::solveWarp(p);
+  ASSERT_TRUE(clear.ok);
+  EXPECT_FALSE(clear.dominated);
+  EXPECT_GE(clear.alpha[12], 0.5);
+  p.giveUpAt = p.cost(clear.alpha, 0);  // the same candidate again can't beat itself
+  const tuning::WarpResult again = tuning::solveWarp(p);
+  EXPECT_FALSE(again.ok);
+  EXPECT_TRUE(again.dominated);
+  p.giveUpAt = 2 * p.cost(clear.alpha, 0);
+  EXPECT_TRUE(tuning::solveWarp(p).ok);
+}
+
+TEST(Warp, FramesThatFailedBeforeAreAskedFirst) {
+  tuning::WarpProblem p;
+  p.numFrames = 20;
+  p.first = 2;
+  p.last = 17;
+  std::vector<int> asked;
+  p.feasible = [&](int k, double) {
+    asked.push_back(k);
+    return k != 15;  // frame 15 can't be cleared
+  };
+  p.slope = [](int) { return 0.1; };
+  tuning::WarpResult w = tuning::solveWarp(p);
+  ASSERT_FALSE(w.ok);
+  EXPECT_EQ(w.badFrame, 15);
+  EXPECT_EQ(asked.front(), 2);
+  tuning::rememberFailure(p, w);
+  asked.clear();
+  w = tuning::solveWarp(p);
+  EXPECT_FALSE(w.ok);
+  ASSERT_FALSE(asked.empty());
+  EXPECT_EQ(asked.front(), 15);
+  EXPECT_LT(asked.size(), 5u);
 }
