@@ -17,5 +17,6 @@ add_library(porter_planner
   steering/reeds_shepp.cpp
   steering/straight_line.cpp
   steering/steering_registry.cpp
+  steering/steering_memo.cpp
 )
 target_link_libraries(porter_planner PUBLIC porter_core)

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "planner/steering/bezier_steering.hpp"
+#include "planner/steering/steering_memo.hpp"
 #include "planner/steering/steering_registry.hpp"
 
 namespace porter::planner {
@@ -85,6 +86,7 @@ ReducedSystem::ReducedSystem(const Scene& scene) : scene_(scene) {
     ctx.bezierDistance = scene.parameters.bezierDistance;
     std::unique_ptr<PlanarSteering> s = m->make(ctx);
     if (!s) throw Error(file, where, "steering method '" + name + "' made no steering object");
+    if (m->rigid) s = std::make_unique<SteeringMemo>(std::move(s));
     steeringNames_.push_back(name);
     steering_.push_back(std::move(s));
     symmetric_.push_back(m->symmetric);
@@ -179,7 +181,9 @@ CompositePath::CompositePath(const ReducedSystem& sys, const VecX& a, const VecX
       if (!p) throw Error("steering method '" + sys.steeringName(c) + "' returned no path");
       if (sys.isMannequin(c)) {
         // The walker's sharpest turn: Bezier curves know theirs, other curves are sampled.
-        if (const auto* bz = dynamic_cast<const BezierPath*>(p.get())) {
+        const PlanarPath* own = p.get();
+        if (const auto* moved = dynamic_cast<const MovedPath*>(own)) own = &moved->local();
+        if (const auto* bz = dynamic_cast<const BezierPath*>(own)) {
           maxMannequinCurvature_ = std::max(maxMannequinCurvature_, bz->maxCurvature());
         } else {
           for (int k = 0; k <= magic::kCurvatureSamples; ++k)

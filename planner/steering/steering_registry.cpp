@@ -39,13 +39,13 @@ Registry& registry() {
   std::call_once(builtins, [] {
     auto& x = r;
     x.methods["bezier"] = {[](const SteeringContext& c) { return std::make_unique<ChordBezierSteering>(c.bezierDistance); },
-                           false};
+                           false, true};
     x.methods["reeds_shepp"] = {
-        [](const SteeringContext& c) { return std::make_unique<ReedsSheppSteering>(c.turningRadius); }, true};
+        [](const SteeringContext& c) { return std::make_unique<ReedsSheppSteering>(c.turningRadius); }, true, true};
     // Its length weighs turning like the reduced metric does, so the metric stays a lower bound of it.
     x.methods["straight_line"] = {
         [](const SteeringContext&) { return std::make_unique<StraightPlanarSteering>(magic::kHeadingWeight); },
-        true};
+        true, true};
   });
   return r;
 }

@@ -27,6 +27,9 @@ struct SteeringMethod {
   /// The path from b to a is the path from a to b reversed. False for a walker that only goes forwards (Bezier)
   /// or any other asymmetric method: every edge of a roadmap is then checked both ways.
   bool symmetric = true;
+  /// Its path between two configurations moved rigidly in the plane is the path between the moved
+  /// configurations: the planner then asks it once per relative motion (SteeringMemo). The built-ins are.
+  bool rigid = false;
 };
 
 /// Adds a steering method (plugins call this through PluginHost); a name already taken is replaced.

@@ -23,6 +23,7 @@ add_executable(porter_unit_planner
   test_local_path_validator.cpp
   test_reeds_shepp.cpp
   test_bezier_steering.cpp
+  test_steering_memo.cpp
   test_straight_line.cpp
 )
 target_link_libraries(porter_unit_planner PRIVATE porter_planner GTest::gtest_main)
