@@ -25,9 +25,13 @@ BlockOutcome tuneWhole(BodyWorld& world, Animation& anim, const CollisionBlock& 
   }
   const std::vector<VecX> original = anim.characters[c];
   const std::vector<int> mine = loops.loopsOf(c);
-  std::vector<std::vector<double>> swivel(mine.size(), std::vector<double>(n));
-  for (std::size_t l = 0; l < mine.size(); ++l)
-    for (int k = 0; k < n; ++k) swivel[l][k] = loops.swivel(mine[l], original[k]);
+  // Each loop's swivel per frame, computed when first asked: a warp touches the frames near its block only.
+  std::vector<std::vector<double>> swivels(mine.size(), std::vector<double>(n));
+  std::vector<std::vector<char>> known(mine.size(), std::vector<char>(n, 0));
+  const auto swivel = [&](std::size_t l, int k) {
+    if (!known[l][k]) swivels[l][k] = loops.swivel(mine[l], original[k]), known[l][k] = 1;
+    return swivels[l][k];
+  };
 
   VecX target = original[block.first];  // the random chain configuration (chain coordinates only matter)
   // Frame k blended by alpha towards `target`, the grasping arms closed again; false when a loop can't close.
@@ -35,7 +39,7 @@ BlockOutcome tuneWhole(BodyWorld& world, Animation& anim, const CollisionBlock& 
     q = original[k];
     for (int i : coords) q[i] = (1 - a) * original[k][i] + a * target[i];
     for (std::size_t l = 0; l < mine.size(); ++l)
-      if (!loops.close(mine[l], q, anim.object[k], swivel[l][k], original[k])) return false;
+      if (!loops.close(mine[l], q, anim.object[k], swivel(l, k), original[k])) return false;
     return true;
   };
   VecX q;

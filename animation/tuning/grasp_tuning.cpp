@@ -69,54 +69,62 @@ private:
   const int c_;
   const std::vector<int> mine_;
   std::vector<int> carriers_;
-  // The motion the current warp starts from, and its swivels per loop and frame.
-  std::vector<std::vector<VecX>> original_;
-  std::vector<Pose> originalObject_;
+  // The motion the current warp starts from is anim_ itself: a warp reads it and writes only once it has chosen,
+  // frame by frame, each frame read before it is written. Its swivels per loop and frame, computed when first
+  // asked (a warp touches the frames near its block only).
+  const VecX& original(int c, int k) const { return anim_.characters[c][k]; }
+  double originalSwivel(int l, int k);
   std::vector<std::vector<double>> swivel_;
+  std::vector<std::vector<char>> swivelKnown_;
   // The candidate under test and the configuration it gives at one frame.
   LoopSample s_;
   std::vector<VecX> q_;
   Pose obj_;
   int lo_ = -1, hi_ = -1;
   int placed_ = -1;  // the frame the world holds (anim_ as it is), -1 when unknown
-  std::vector<Pose> shoulder_;  // per loop: its shoulder frame at frame shoulderFrame_ of original_
+  std::vector<Pose> shoulder_;  // per loop: its shoulder frame at frame shoulderFrame_ of the original
   int shoulderFrame_ = -1;
 };
 
 void GraspTuner::snapshot() {
-  original_ = anim_.characters;
-  originalObject_ = anim_.object;
   const int nl = static_cast<int>(loops_.loops().size());
   swivel_.assign(nl, std::vector<double>(anim_.numFrames()));
-  for (int l = 0; l < nl; ++l)
-    for (int k = 0; k < anim_.numFrames(); ++k)
-      swivel_[l][k] = loops_.swivel(l, original_[loops_.loops()[l].character][k]);
-  q_.resize(original_.size());
+  swivelKnown_.assign(nl, std::vector<char>(anim_.numFrames(), 0));
+  q_.resize(anim_.numCharacters());
   shoulderFrame_ = -1;
+}
+
+double GraspTuner::originalSwivel(int l, int k) {
+  if (!swivelKnown_[l][k]) {
+    swivel_[l][k] = loops_.swivel(l, original(loops_.loops()[l].character, k));
+    swivelKnown_[l][k] = 1;
+  }
+  return swivel_[l][k];
 }
 
 // Frame k at blend a: the object displaced by a of the sample, the swivels shifted by a of theirs, and every loop
 // that moved closed again by IK; false when one can't close.
 bool GraspTuner::blend(int k, double a) {
-  obj_ = displaced(originalObject_[k], s_, a);
-  for (int ci : carriers_) q_[ci] = original_[ci][k];
+  obj_ = displaced(anim_.object[k], s_, a);
+  for (int ci : carriers_) q_[ci] = original(ci, k);
   const int nl = static_cast<int>(loops_.loops().size());
   if (shoulderFrame_ != k) {  // the arms move, what carries the shoulders stays: once per frame
     shoulder_.resize(nl);
-    for (int l = 0; l < nl; ++l) shoulder_[l] = loops_.shoulderFrame(l, original_[loops_.loops()[l].character][k]);
+    for (int l = 0; l < nl; ++l) shoulder_[l] = loops_.shoulderFrame(l, original(loops_.loops()[l].character, k));
     shoulderFrame_ = k;
   }
   for (int l = 0; l < nl; ++l) {
     const GraspLoop& loop = loops_.loops()[l];
-    double phi = swivel_[l][k];
+    double turn = 0;
     bool moved = s_.movesObject();
     for (std::size_t i = 0; i < mine_.size(); ++i)
       if (mine_[i] == l && loop.human && s_.swivel[i] != 0) {
-        phi += a * s_.swivel[i];
+        turn += a * s_.swivel[i];
         moved = true;
       }
-    if (moved && !loops_.close(l, q_[loop.character], obj_, phi, original_[loop.character][k], shoulder_[l]))
-      return false;
+    if (!moved) continue;
+    const double phi = originalSwivel(l, k) + turn;
+    if (!loops_.close(l, q_[loop.character], obj_, phi, original(loop.character, k), shoulder_[l])) return false;
   }
   return true;
 }
