@@ -89,6 +89,8 @@ BodyWorld::BodyWorld(const Scene& scene, const Animation* around)
     std::vector<std::vector<int>> chains(3);
     for (int b = 0; b < m.numBodies(); ++b) chains[static_cast<int>(m.joint(b).group)].push_back(b);
     chainBodies_.push_back(std::move(chains));
+    allBodies_.emplace_back(m.numBodies());
+    for (int b = 0; b < m.numBodies(); ++b) allBodies_.back()[b] = b;
     groups_.push_back(std::move(gs));
     placed_.push_back(Placement{VecX(), Data(m), std::vector<char>(m.numJoints(), 0), {}});
   }

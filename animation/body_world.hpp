@@ -54,6 +54,9 @@ public:
   /// True when any body of character c in `chain` collides with anything (environment, other characters, the
   /// object, its own non-adjacent bodies). The chain's bodies as placed now.
   bool chainCollides(int c, Chain chain);
+  /// True when any body of character c collides with anything (what chainCollides asks of each chain, all
+  /// chains at once: false means false for every chain).
+  bool characterCollides(int c) { return bodiesCollide(c, allBodies_[c]); }
   /// Bodies of character c in the given chain.
   const std::vector<int>& chainBodies(int c, Chain chain) const;
   /// True when any of the given bodies of character c collides with anything (each other too) but the bodies of c
@@ -94,6 +97,7 @@ private:
   std::unique_ptr<CollisionWorld> world_;
   std::vector<std::vector<GroupId>> groups_;
   std::vector<std::vector<std::vector<int>>> chainBodies_;  // [c][chain][i]
+  std::vector<std::vector<int>> allBodies_;                 // [c]: 0 .. numBodies - 1
   std::vector<GroupId> everything_;
   GroupId object_ = -1;
   std::vector<std::vector<Box>> bodyBoxes_;  // [c][b]: each body's collision shapes' bounds

@@ -34,9 +34,11 @@ std::vector<ChainCollision> collisionsInFrames(BodyWorld& world, const Animation
   std::vector<ChainCollision> out;
   for (int k = first; k <= last; ++k) {
     world.placeFrame(anim, k);
-    for (int c = 0; c < world.numCharacters(); ++c)
+    for (int c = 0; c < world.numCharacters(); ++c) {
+      if (!world.characterCollides(c)) continue;  // most frames of most characters: one query for all chains
       for (Chain chain : {Chain::Locomotion, Chain::Grasp, Chain::Adaptability})
         if (world.chainCollides(c, chain)) out.push_back({k, c, chain});
+    }
     // The object against the environment: stage I checked it at its resolution only; charge it to the grasp
     // chain of the first carrier.
     if (world.numCharacters() > 0 && world.world().collidesWithEnvironment(world.objectGroup()))
