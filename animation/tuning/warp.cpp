@@ -1,6 +1,7 @@
 #include "animation/tuning/warp.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace porter::animation::tuning {
 
@@ -17,6 +18,10 @@ double minFeasibleAlpha(const WarpProblem& p, int k, double from) {
     found = p.feasible(k, a);
   }
   if (!found) return -1;
+  return refineAlpha(p, k, prev, a);
+}
+
+double refineAlpha(const WarpProblem& p, int k, double prev, double a) {
   // The contact lies between prev (colliding) and a (free): bisect towards it.
   double lo = prev, hi = a;
   for (int i = 0; i < magic::kAlphaBisections; ++i) {
@@ -27,6 +32,23 @@ double minFeasibleAlpha(const WarpProblem& p, int k, double from) {
   const double withMargin = std::min(1.0, hi + magic::kAlphaMargin);
   if (withMargin > hi && p.feasible(k, withMargin)) return withMargin;
   return hi;
+}
+
+double minFeasibleAlphaNear(const WarpProblem& p, int k, double hint) {
+  const int n = magic::kAlphaSteps;
+  const double step = 1.0 / n;  // i * step are the very grid points minFeasibleAlpha steps through
+  const int g = std::clamp(static_cast<int>(std::ceil(hint * n)), 1, n);
+  if (p.feasible(k, g * step)) {
+    int i = g;  // down to the first free grid point of the run that holds g
+    while (i > 1 && p.feasible(k, (i - 1) * step)) --i;
+    return refineAlpha(p, k, (i - 1) * step, i * step);
+  }
+  for (int i = g + 1; i <= n; ++i)
+    if (p.feasible(k, i * step)) return refineAlpha(p, k, (i - 1) * step, i * step);
+  // Nothing free above the hint: what lies below it, as minFeasibleAlpha would look.
+  for (int i = 1; i < g; ++i)
+    if (p.feasible(k, i * step)) return refineAlpha(p, k, (i - 1) * step, i * step);
+  return -1;
 }
 
 std::vector<double> spreadProfile(const std::vector<double>& req, const std::function<double(int)>& slope) {
@@ -89,15 +111,18 @@ WarpResult solveWarp(const WarpProblem& p) {
       r.badFrame = k;
       return r;
     }
-  int examined = 0;
+  int examined = 0, previous = -1;
   for (const int k : block) {
+    // The frame before's contact, where this one's usually is too (frames examined in order).
+    const double hint = previous == k - 1 && previous >= 0 ? req[previous] : 0.0;
+    previous = k;
     if (++examined % magic::kDominanceEvery == 0 && p.cost && dominated(spreadProfile(req, slope))) return r;
     // Frames inside the block that are already free (between two contacts) need no blend of their own.
     if (p.feasible(k, 0.0)) {
       checked[k] = 0;
       continue;
     }
-    req[k] = minFeasibleAlpha(p, k, 0.0);
+    req[k] = hint > 0 ? minFeasibleAlphaNear(p, k, hint) : minFeasibleAlpha(p, k, 0.0);
     if (req[k] < 0) {
       if (r.numUnsolved < maxUnsolved) {
         r.unsolved[k] = true;

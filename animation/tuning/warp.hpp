@@ -75,6 +75,16 @@ void rememberFailure(WarpProblem& p, const WarpResult& w);
 /// Smallest acceptable alpha in [from, 1] at frame k, or a negative value when there is none.
 double minFeasibleAlpha(const WarpProblem& p, int k, double from);
 
+/// The contact between grid point prev (colliding) and a (free) at frame k, bisected (and pushed past by the
+/// margin when that stays free).
+double refineAlpha(const WarpProblem& p, int k, double prev, double a);
+
+/// minFeasibleAlpha(p, k, 0) started from `hint` in (0, 1], the neighbouring frame's answer: the grid is walked
+/// down from there to the first free point of its run, or up when the hint collides. The same answer wherever
+/// a larger blend is never less free than a smaller one (moving on away from the obstacle), in a few checks
+/// where the scan from 0 takes up to 16.
+double minFeasibleAlphaNear(const WarpProblem& p, int k, double hint);
+
 /// The smallest profile >= req that respects the slopes (two-pass max-plus spreading; exact on a line).
 std::vector<double> spreadProfile(const std::vector<double>& req, const std::function<double(int)>& slope);
 

@@ -338,3 +338,26 @@ TEST(Warp, FramesThatFailedBeforeAreAskedFirst) {
   EXPECT_EQ(asked.front(), 15);
   EXPECT_LT(asked.size(), 5u);
 }
+
+TEST(Warp, SearchFromTheNeighboursAnswerFindsTheSameContact) {
+  tuning::WarpProblem p;
+  p.numFrames = 1;
+  int calls = 0;
+  double contact = 0.37;
+  p.feasible = [&](int, double a) {
+    ++calls;
+    return a >= contact;
+  };
+  const double plain = tuning::minFeasibleAlpha(p, 0, 0.0);
+  const int plainCalls = calls;
+  for (double hint : {0.3, 0.4, 0.9, 0.05}) {
+    calls = 0;
+    EXPECT_EQ(tuning::minFeasibleAlphaNear(p, 0, hint), plain) << hint;
+    if (std::abs(hint - contact) < 0.1) EXPECT_LT(calls, plainCalls) << hint;
+  }
+  // Free only in a window below the hint: still found.
+  p.feasible = [](int, double a) { return a > 0.2 && a < 0.3; };
+  EXPECT_GT(tuning::minFeasibleAlphaNear(p, 0, 0.8), 0.2);
+  p.feasible = [](int, double) { return false; };
+  EXPECT_LT(tuning::minFeasibleAlphaNear(p, 0, 0.5), 0);
+}
