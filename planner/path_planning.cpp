@@ -29,6 +29,10 @@ PlannerOptions PathPlanningOptions::defaultPlannerOptions() {
   // A compact roadmap: the guide seeds the narrow passages, and a query learns on while it isn't connected.
   o.maxNodes = 50;
   o.maxConnectDistance = 4.0;  // metres of the reduced metric: a few body lengths
+  // The guide lays the way through the narrow passages; around it the roadmap stops at an estimated coverage of
+  // 1 - 1/30 (97 %) of the free space. The last points of coverage cost the most samples: on the office, some
+  // seeds drew 1,200 samples, the arms' IK asked of each, to add a dozen nodes.
+  o.maxFailures = 30;
   return o;
 }
 
