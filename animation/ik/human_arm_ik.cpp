@@ -49,24 +49,31 @@ bool eulerWithin(const Mat3& R, const double* lo, const double* hi, const Vec3& 
 // R = Rz(a2) Ry(a1) Rx(a0): sin a1 = -R20, tan a0 = R21 / R22, tan a2 = R10 / R00, so each limit b is one
 // linear equation in (cos phi, sin phi). The tangent forms also catch a = b + pi (the other Euler branch);
 // a spurious root only splits an arc in two, never hides a boundary.
-void limitRoots(const Mat3& M0, const Mat3& Mc, const Mat3& Ms, const double* lo, const double* hi,
-                std::vector<double>& roots) {
+/// A joint's three limits (Euler angles), with their cosines and sines.
+struct Limits {
+  const double *lo, *hi, *cosLo, *sinLo, *cosHi, *sinHi;
+};
+
+// Appends to roots[count...] (room for 12 more).
+void limitRoots(const Mat3& M0, const Mat3& Mc, const Mat3& Ms, const Limits& L, double* roots, int& count) {
   std::array<double, 2> x;
   auto add = [&](double a, double b, double c) {
     const int k = solveTrig(a, b, c, x, 0);
-    for (int i = 0; i < k; ++i) roots.push_back(x[i]);
+    for (int i = 0; i < k; ++i) roots[count++] = x[i];
   };
-  for (double b : {lo[1], hi[1]})
-    if (std::isfinite(b)) add(-Mc(2, 0), -Ms(2, 0), std::sin(b) + M0(2, 0));
-  for (double b : {lo[0], hi[0]}) {
-    if (!std::isfinite(b)) continue;
-    const double cb = std::cos(b), sb = std::sin(b);
-    add(Mc(2, 1) * cb - Mc(2, 2) * sb, Ms(2, 1) * cb - Ms(2, 2) * sb, -(M0(2, 1) * cb - M0(2, 2) * sb));
-  }
-  for (double b : {lo[2], hi[2]}) {
-    if (!std::isfinite(b)) continue;
-    const double cb = std::cos(b), sb = std::sin(b);
-    add(Mc(1, 0) * cb - Mc(0, 0) * sb, Ms(1, 0) * cb - Ms(0, 0) * sb, -(M0(1, 0) * cb - M0(0, 0) * sb));
+  for (int side = 0; side < 2; ++side) {
+    const double* lim = side ? L.hi : L.lo;
+    const double* cs = side ? L.cosHi : L.cosLo;
+    const double* sn = side ? L.sinHi : L.sinLo;
+    if (std::isfinite(lim[1])) add(-Mc(2, 0), -Ms(2, 0), sn[1] + M0(2, 0));
+    if (std::isfinite(lim[0])) {
+      const double cb = cs[0], sb = sn[0];
+      add(Mc(2, 1) * cb - Mc(2, 2) * sb, Ms(2, 1) * cb - Ms(2, 2) * sb, -(M0(2, 1) * cb - M0(2, 2) * sb));
+    }
+    if (std::isfinite(lim[2])) {
+      const double cb = cs[2], sb = sn[2];
+      add(Mc(1, 0) * cb - Mc(0, 0) * sb, Ms(1, 0) * cb - Ms(0, 0) * sb, -(M0(1, 0) * cb - M0(0, 0) * sb));
+    }
   }
 }
 
@@ -129,6 +136,10 @@ HumanArmIK::HumanArmIK(const Model& model, const Arm& arm, HumanArmComfort comfo
     lower_[4 + i] = wrist_.lower[i], upper_[4 + i] = wrist_.upper[i];
   }
   lower_[3] = elbow_.lower[0], upper_[3] = elbow_.upper[0];
+  for (int i = 0; i < 7; ++i) {
+    cosLower_[i] = std::cos(lower_[i]), sinLower_[i] = std::sin(lower_[i]);
+    cosUpper_[i] = std::cos(upper_[i]), sinUpper_[i] = std::sin(upper_[i]);
+  }
 
   // |p(theta)|^2 for the wrist centre p(theta) = e + Re Rot(w, theta) f in the upper-arm frame.
   const Vec3 e = elbow_.placement.translation(), f = wrist_.placement.translation();
@@ -263,10 +274,12 @@ bool HumanArmIK::feasible(const Branch& b, double phi) const {
 void HumanArmIK::intervals(Branch& b) const {
   // Feasible swivel set: the limit roots cut the circle into arcs, on each of which every angle stays on one
   // side of each of its limits, so one test at the arc's midpoint classifies the whole arc.
-  std::vector<double> r;
-  r.reserve(24);
-  limitRoots(b.S0, b.Sc, b.Ss, lower_, upper_, r);
-  limitRoots(b.W0, b.Wc, b.Ws, lower_ + 4, upper_ + 4, r);
+  double buf[24];
+  int count = 0;
+  limitRoots(b.S0, b.Sc, b.Ss, {lower_, upper_, cosLower_, sinLower_, cosUpper_, sinUpper_}, buf, count);
+  limitRoots(b.W0, b.Wc, b.Ws, {lower_ + 4, upper_ + 4, cosLower_ + 4, sinLower_ + 4, cosUpper_ + 4, sinUpper_ + 4},
+             buf, count);
+  std::vector<double> r(buf, buf + count);
   std::sort(r.begin(), r.end());
   r.erase(std::unique(r.begin(), r.end(), [](double x, double y) { return y - x < kRootMerge; }), r.end());
   b.intervals.clear();
@@ -316,13 +329,11 @@ bool HumanArmIK::anyFeasible(const Branch& b) const {
   // The arcs of intervals(), longest first (a feasible set is usually one long arc), stopping at the first
   // feasible midpoint.
   std::array<double, 26> r;
-  std::vector<double> roots;
-  roots.reserve(24);
-  limitRoots(b.S0, b.Sc, b.Ss, lower_, upper_, roots);
-  limitRoots(b.W0, b.Wc, b.Ws, lower_ + 4, upper_ + 4, roots);
-  const int n = static_cast<int>(roots.size());
-  if (n < 2) return feasible(b, n == 0 ? 0.0 : roots[0] + kPi);
-  std::copy(roots.begin(), roots.end(), r.begin());
+  int n = 0;
+  limitRoots(b.S0, b.Sc, b.Ss, {lower_, upper_, cosLower_, sinLower_, cosUpper_, sinUpper_}, r.data(), n);
+  limitRoots(b.W0, b.Wc, b.Ws, {lower_ + 4, upper_ + 4, cosLower_ + 4, sinLower_ + 4, cosUpper_ + 4, sinUpper_ + 4},
+             r.data(), n);
+  if (n < 2) return feasible(b, n == 0 ? 0.0 : r[0] + kPi);
   std::sort(r.begin(), r.begin() + n);
   r[n] = r[0] + 2 * kPi;
   std::array<std::pair<double, double>, 25> arcs;  // (length, midpoint)

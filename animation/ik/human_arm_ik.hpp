@@ -103,6 +103,9 @@ private:
   double outSign_ = 1;       // +1 when the lateral outward direction is the shoulder frame's (n x u) side
   Vec3 refAxis_, refZero_;   // swivel reference: direction forward and "down" normal to it, shoulder frame
   double lower_[7], upper_[7];
+  /// cos and sin of every limit: the swivel's limit roots are solved for each target (the grasp filter asks
+  /// thousands of targets), and the limits never change.
+  double cosLower_[7], sinLower_[7], cosUpper_[7], sinUpper_[7];
   Mat3 comfortShoulder_, comfortWrist_;
   double shoulderWeight_, wristWeight_;
 };
