@@ -68,7 +68,8 @@ Path shortcut(Space& space, const Path& path, Rng& rng, int iterations) {
     const double la = space.pathLength(ei, a), lab = space.pathLength(a, b), lb = space.pathLength(b, ej1);
     if (la + lab + lb >= oldLen - 1e-9) continue;
     if (!space.isValid(a) || !space.isValid(b)) continue;
-    if (!space.checkMotion(ei, a) || !space.checkMotion(a, b) || !space.checkMotion(b, ej1)) continue;
+    // The new middle stretch first: it is the long one, across what the old path went round.
+    if (!space.checkMotion(a, b) || !space.checkMotion(ei, a) || !space.checkMotion(b, ej1)) continue;
     std::vector<VecX> w(p.waypoints.begin(), p.waypoints.begin() + i + 1);
     w.push_back(a);
     w.push_back(b);
