@@ -16,6 +16,12 @@ TEST(CliPlan, OfficeStagePlanWritesReportAndPath) {
   EXPECT_GT(rep["collision_checks"].get<long>(), 0);
   for (const char* k : {"nodes", "guards", "connectors", "edges"}) EXPECT_TRUE(rep["roadmap"].contains(k)) << k;
   for (const char* k : {"learn", "path", "trajectory"}) EXPECT_TRUE(rep["stages"][k].contains("seconds")) << k;
+  // Where learning went: the lattice guide's share of it, and its expansions.
+  const auto& learn = rep["stages"]["learn"];
+  EXPECT_GT(learn["guide_expansions"].get<int>(), 0);
+  EXPECT_GT(learn["guide_seconds"].get<double>(), 0);
+  EXPECT_LE(learn["guide_seconds"].get<double>(), learn["seconds"].get<double>());
+  EXPECT_TRUE(rep["profile"].contains("middle_rejections"));
   const auto path = nlohmann::json::parse(readFile(out + "/path.json"));
   EXPECT_EQ(path["frames"].size(), rep["frames"].get<std::size_t>());
   EXPECT_EQ(path["frames"][0]["q"].size(), 7u);
