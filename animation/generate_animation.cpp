@@ -142,7 +142,9 @@ std::vector<Clip> scaledLibrary(const std::vector<Clip>& library, double ratio) 
 std::vector<Clip> loadLibrary(const std::string& dir) { return loadMotionLibrary(dir.empty() ? dataDir() + "/motions" : dir); }
 
 Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Trajectory& traj,
-                            const std::vector<Clip>& library, GenerateReport& report) {
+                            const std::vector<Clip>& library, GenerateReport& report,
+                            const std::function<bool()>& stop) {
+  auto stopped = [&] { return stop && (report.cancelled = report.cancelled || stop()); };
   const Scene& scene = sys.scene();
   const int n = static_cast<int>(traj.frames.size());
   Animation anim;
@@ -155,6 +157,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
   auto t0 = std::chrono::steady_clock::now();
   int mannequins = 0;
   for (int c = 0; c < sys.numCharacters(); ++c) {
+    if (stopped()) return anim;
     const Character& ch = sys.character(c);
     std::vector<VecX> frames;
     if (ch.kind == CharacterKind::Mannequin) {
@@ -187,6 +190,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
   // Manipulation: every grasp closes its loop by IK, frame after frame (the previous frame keeps the branch).
   t0 = std::chrono::steady_clock::now();
   for (const Grasp& g : scene.object.grasps) {
+    if (stopped()) return anim;
     const int c = characterIndex(scene, g.character);
     const Character& ch = sys.character(c);
     const Arm* arm = findArm(ch, g.arm);
@@ -199,6 +203,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
     const std::vector<int> toHand = ch.model.chainTo(ch.model.frames()[arm->effector].body);
     const Shrug shrug = human ? shrugOf(ch, *arm) : Shrug{};
     for (int k = 0; k < n; ++k) {
+      if (k % magic::kStopCheckFrames == magic::kStopCheckFrames - 1 && stopped()) return anim;
       VecX& q = anim.characters[c][k];
       if (k > 0) {  // start from the previous frame's arm
         for (int j : arm->joints) {

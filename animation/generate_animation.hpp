@@ -4,6 +4,7 @@
 // robots: the base follows its Reeds–Shepp path. Every arm then closes its loop on the object by IK
 // (§3.2.1): Tolani's 7-DOF arm for mannequins, the closed-form 6R arm for robots whose arm fits it,
 // a numerical IK for other arms (animation/ik/robot_ik).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ constexpr double kLibraryStature = 1.75;
 constexpr int kShrugSteps = 4;
 /// Prepared locomotion controllers remembered across calls (mannequins x libraries x statures).
 constexpr std::size_t kControllersKept = 8;
+/// Frames of a grasp loop between two questions to a stop function (a question costs less than a frame's IK).
+constexpr int kStopCheckFrames = 64;
 }  // namespace magic
 
 struct GenerateReport {
@@ -31,6 +34,7 @@ struct GenerateReport {
   int ikFailures = 0;                ///< frames × grasps where IK found no pose (the arm keeps its last one)
   double footSlidingPerStep = 0;     ///< metres, mean over mannequins
   double outsideHullFraction = 0;    ///< of frames whose (v, ω) fell outside the motion library's hull
+  bool cancelled = false;            ///< stop() said so before the end: the animation returned is incomplete
 };
 
 /// The motion library (BVH clips on the mannequin skeleton); empty `dir`: the built-in data/motions.
@@ -48,8 +52,11 @@ struct Shrug {
 };
 Shrug shrugOf(const Character& mannequin, const Arm& arm);
 
-/// The full animation of `trajectory`'s frames for the scene of `system`.
+/// The full animation of `trajectory`'s frames for the scene of `system`. stop is asked between characters and
+/// every magic::kStopCheckFrames frames of a grasp loop; when it says so, report.cancelled is set and what was
+/// made so far is returned (not an animation to use).
 Animation generateAnimation(const planner::ReducedSystem& system, const planner::Trajectory& trajectory,
-                            const std::vector<Clip>& library, GenerateReport& report);
+                            const std::vector<Clip>& library, GenerateReport& report,
+                            const std::function<bool()>& stop = nullptr);
 
 }  // namespace porter::animation

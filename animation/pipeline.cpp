@@ -68,8 +68,8 @@ bool Pipeline::animate(const planner::StopFn& stop) {
   }
   if (library_.empty()) library_ = loadLibrary(options_.motions);
   GenerateReport report;
-  Animation made = generateAnimation(planning_->space().system(), planning_->trajectory(), library_, report);
-  if (stop && stop()) {
+  Animation made = generateAnimation(planning_->space().system(), planning_->trajectory(), library_, report, stop);
+  if (report.cancelled || (stop && stop())) {
     reason_ = "cancelled";
     return false;
   }

@@ -7,6 +7,7 @@
 
 #include "animation/generate_animation.hpp"
 #include "animation/grasp_feasibility.hpp"
+#include "animation/pipeline.hpp"
 #include "core/error.hpp"
 #include "core/kinematics.hpp"
 #include "core/scene_json.hpp"
@@ -184,4 +185,40 @@ TEST(GenerateAnimation, RemembersItsControllersForTheSameLibraryOnly) {
     differs = differs || a.characters[0][k] != other.characters[0][k];
   }
   EXPECT_TRUE(differs) << "another library must not reuse the first one's controller";
+}
+
+TEST(GenerateAnimation, StopsWhenAskedAndPipelineKeepsItsLastAnimation) {
+  const Scene s = scene("office");
+  PathPlanningOptions o;
+  o.seed = 1;
+  PathPlanning plan(s, o);
+  plan.learn();
+  ASSERT_TRUE(plan.computePath()) << plan.reason();
+  const Trajectory& t = plan.sample();
+  ASSERT_GT(t.frames.size(), 2u * porter::animation::magic::kStopCheckFrames);
+  // A stop that never says so changes nothing.
+  GenerateReport whole, kept;
+  const Animation a = generateAnimation(plan.space().system(), t, library(), whole);
+  int asked = 0;
+  const Animation b = generateAnimation(plan.space().system(), t, library(), kept, [&] { return ++asked < 0; });
+  EXPECT_FALSE(kept.cancelled);
+  EXPECT_GT(asked, 2) << "asked between characters and during the grasp loops";
+  for (int k = 0; k < a.numFrames(); ++k) EXPECT_TRUE(a.characters[0][k] == b.characters[0][k]) << k;
+  // One that says so during the first grasp loop ends it there.
+  GenerateReport cut;
+  int calls = 0;
+  generateAnimation(plan.space().system(), t, library(), cut, [&] { return ++calls >= 3; });
+  EXPECT_TRUE(cut.cancelled);
+  EXPECT_EQ(calls, 3);
+
+  animation::Pipeline pipe(s, animation::PipelineOptions{});
+  pipe.learn();
+  ASSERT_TRUE(pipe.plan());
+  ASSERT_TRUE(pipe.animate());
+  const Animation before = pipe.animation();
+  EXPECT_FALSE(pipe.animate([] { return true; }));
+  EXPECT_EQ(pipe.reason(), "cancelled");
+  EXPECT_EQ(pipe.stage(), animation::PipelineStage::Animated);
+  ASSERT_EQ(pipe.animation().numFrames(), before.numFrames());
+  EXPECT_TRUE(pipe.animation().characters[0].back() == before.characters[0].back()) << "the last animation stays";
 }
