@@ -136,7 +136,9 @@ TEST(GraspFeasibility, AnswersByPlacementRelativeToEachCharacter) {
     // Rounding may put the moved placement in the next cell; nearly always it is the same one.
     EXPECT_LE(f.placementMisses() - misses, 1u);
     // A second test, which has never seen this placement, answers the same.
-    if (i % 10 == 0) EXPECT_EQ(fresh(m), moved);
+    if (i % 10 == 0) {
+      EXPECT_EQ(fresh(m), moved);
+    }
   }
   EXPECT_GT(accepted, 10);
   EXPECT_GT(f.placementHits(), static_cast<std::uint64_t>(asked) / 2);
@@ -166,13 +168,24 @@ TEST(GraspFeasibility, RefusesAConfigurationSizeOfAnotherScene) {
   EXPECT_THROW(f(VecX::Zero(3)), Error);
 }
 
+/// The office planned with seed 1, for the tests of GENERATEANIMATION itself.
+struct PlannedOffice {
+  Scene s = scene("office");
+  PathPlanning plan{s, [] {
+                      PathPlanningOptions o;
+                      o.seed = 1;
+                      return o;
+                    }()};
+  bool planned = [this] {
+    plan.learn();
+    return plan.computePath();
+  }();
+};
+
 TEST(GenerateAnimation, RemembersItsControllersForTheSameLibraryOnly) {
-  const Scene s = scene("office");
-  PathPlanningOptions o;
-  o.seed = 1;
-  PathPlanning plan(s, o);
-  plan.learn();
-  ASSERT_TRUE(plan.computePath()) << plan.reason();
+  PlannedOffice office;
+  PathPlanning& plan = office.plan;
+  ASSERT_TRUE(office.planned) << plan.reason();
   const Trajectory& t = plan.sample();
   GenerateReport rep;
   const Animation a = generateAnimation(plan.space().system(), t, library(), rep);
@@ -188,12 +201,10 @@ TEST(GenerateAnimation, RemembersItsControllersForTheSameLibraryOnly) {
 }
 
 TEST(GenerateAnimation, StopsWhenAskedAndPipelineKeepsItsLastAnimation) {
-  const Scene s = scene("office");
-  PathPlanningOptions o;
-  o.seed = 1;
-  PathPlanning plan(s, o);
-  plan.learn();
-  ASSERT_TRUE(plan.computePath()) << plan.reason();
+  PlannedOffice office;
+  const Scene& s = office.s;
+  PathPlanning& plan = office.plan;
+  ASSERT_TRUE(office.planned) << plan.reason();
   const Trajectory& t = plan.sample();
   ASSERT_GT(t.frames.size(), 2u * porter::animation::magic::kStopCheckFrames);
   // A stop that never says so changes nothing.
