@@ -10,16 +10,23 @@ namespace porter::planner {
 
 namespace {
 
-/// Adds the wall time of its scope to a profile field.
+/// Adds the wall time of its scope to a profile field: one call in magic::kTimedSample of each place is timed and
+/// counts for them all. Reading the clock costs about as much as a small query on a virtual machine (timing
+/// every call made stage I 10 % slower on the office).
 class Timed {
 public:
-  explicit Timed(double& sum) : sum_(sum), t0_(std::chrono::steady_clock::now()) {}
-  ~Timed() { sum_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  Timed(double& sum, std::uint32_t& ticket) : sum_(sum), on_(++ticket % magic::kTimedSample == 0) {
+    if (on_) t0_ = std::chrono::steady_clock::now();
+  }
+  ~Timed() {
+    if (on_) sum_ += magic::kTimedSample * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
   Timed(const Timed&) = delete;
   Timed& operator=(const Timed&) = delete;
 
 private:
   double& sum_;
+  bool on_;
   std::chrono::steady_clock::time_point t0_;
 };
 
@@ -79,7 +86,7 @@ VecX ReducedSpace::sample(Rng& rng) {
 
 bool ReducedSpace::collisionFree(const VecX& q) {
   ++profile_.collisionTests;
-  Timed timed(profile_.collisionSeconds);
+  Timed timed(profile_.collisionSeconds, tickets_[0]);
   const bool free = collisionFreeUntimed(q);
   if (!free) ++profile_.collisionRejections;
   return free;
@@ -108,7 +115,7 @@ bool ReducedSpace::passesFilter(const VecX& q) {
   ++profile_.filterTests;
   bool ok;
   {
-    Timed timed(profile_.filterSeconds);
+    Timed timed(profile_.filterSeconds, tickets_[1]);
     ok = filter_(q);
   }
   if (ok) return true;
@@ -168,12 +175,12 @@ const CompositePath& ReducedSpace::cached(const VecX& a, const VecX& b) const {
 }
 
 double ReducedSpace::pathLength(const VecX& a, const VecX& b) const {
-  Timed timed(profile_.steerSeconds);
+  Timed timed(profile_.steerSeconds, tickets_[2]);
   return cached(a, b).length();
 }
 
 VecX ReducedSpace::interpolate(const VecX& a, const VecX& b, double t) const {
-  Timed timed(profile_.steerSeconds);
+  Timed timed(profile_.steerSeconds, tickets_[3]);
   return cached(a, b).eval(t);
 }
 
@@ -208,7 +215,7 @@ bool ReducedSpace::checkMotionAt(const VecX& a, const VecX& b, double step) {
 }
 
 bool ReducedSpace::middleHolds(const VecX& a, const VecX& b) const {
-  Timed timed(profile_.steerSeconds);
+  Timed timed(profile_.steerSeconds, tickets_[4]);
   VecX q = a;
   sys_.setObject(q, StraightLinePath{sys_.objectConfig(a), sys_.objectConfig(b), sys_.horizontal()}.eval(0.5));
   for (int c = 0; c < sys_.numCharacters(); ++c) {
@@ -233,7 +240,7 @@ bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
   }
   const CompositePath* built;
   {
-    Timed timed(profile_.steerSeconds);
+    Timed timed(profile_.steerSeconds, tickets_[5]);
     built = &cached(a, b);  // the planner often asked pathLength(a, b) just before
   }
   const CompositePath& path = *built;
@@ -248,7 +255,7 @@ bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
       if ((i / stride) % 2 == 0 && stride * 2 <= n) continue;  // already checked at a coarser level
       VecX q;
       {
-        Timed timed(profile_.steerSeconds);
+        Timed timed(profile_.steerSeconds, tickets_[6]);
         q = path.eval(static_cast<double>(i) / n);
       }
       ++profile_.motionPoints;

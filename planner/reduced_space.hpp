@@ -24,6 +24,8 @@ constexpr double kGuideYawSpread = 0.15;
 constexpr int kPointCacheBits = 15;
 constexpr int kMotionCacheBits = 13;
 constexpr int kPathCacheBits = 8;
+/// One call in this many of each timed place reads the clock (ValidityProfile's seconds are estimates).
+constexpr unsigned kTimedSample = 8;
 }  // namespace magic
 
 /// An extra validity test of a reduced configuration, applied after the cooperative constraints and before any
@@ -47,6 +49,7 @@ struct ValidityProfile {
   std::uint64_t middleRejections = 0;      ///< local paths refused at their middle before being built whole
   std::uint64_t pointCacheHits = 0;        ///< configurations answered from the cache (no query made)
   std::uint64_t motionCacheHits = 0;       ///< local paths answered from the cache
+  /// Estimated from one call in magic::kTimedSample of each place.
   double steerSeconds = 0, collisionSeconds = 0, filterSeconds = 0;
 };
 
@@ -141,6 +144,7 @@ private:
   double filterStep_ = 0;
   std::uint64_t filterChecks_ = 0, filterRejections_ = 0;
   mutable ValidityProfile profile_;  // pathLength and interpolate (const) time their steering too
+  mutable std::uint32_t tickets_[8] = {};  // calls of each timed place (the Timed scopes in reduced_space.cpp)
   std::vector<PointSlot> pointCache_;
   std::vector<MotionSlot> motionCache_;
   std::uint64_t cacheRevision_ = 0;
