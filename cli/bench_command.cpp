@@ -49,22 +49,18 @@ std::string sceneFile(const std::string& s) {
   return dataDir() + "/scenes/" + s + ".json";
 }
 
-/// 1/100 of the paper's learning plus path time, the goal of issue "Stage I".
-double stageOneTargetSeconds(const std::string& scene) {
-  if (scene == "office") return 0.022;
-  if (scene == "factory") return 0.380;
-  if (scene == "columns") return 0.150;
-  if (scene == "living_room") return 0.065;
-  return 0;
-}
+/// The speed goals, 1/100 of the paper's times (seconds): learning plus path (issue "Stage I"), and learning plus
+/// Tables II–V (issue "Stage III and the whole pipeline"). Zero for a scene the paper didn't time.
+struct Targets {
+  double stageOne = 0, total = 0;
+};
 
-/// 1/100 of the paper's learning plus total (Tables II–V), the goal of issue "Stage III and the whole pipeline".
-double targetSeconds(const std::string& scene) {
-  if (scene == "office") return 0.055;
-  if (scene == "factory") return 0.470;
-  if (scene == "columns") return 0.220;
-  if (scene == "living_room") return 0.075;
-  return 0;
+Targets targetsOf(const std::string& scene) {
+  if (scene == "office") return {0.022, 0.055};
+  if (scene == "factory") return {0.380, 0.470};
+  if (scene == "columns") return {0.150, 0.220};
+  if (scene == "living_room") return {0.065, 0.075};
+  return {};
 }
 
 struct Row {
@@ -179,7 +175,7 @@ int runBench(const std::vector<std::string>& args) {
       }
       for (int i = 0; i < 2; ++i) {
         const Row& row = rows[i];
-        const double target = targetSeconds(scene.name);
+        const double target = targetsOf(scene.name).total;
         std::cout << "| " << scene.name << " | " << pl << " | " << row.ok << "/" << runs << " | " << fps[i] << " | "
                   << num(row.frames) << " | " << ms(row.learn) << " | " << ms(row.path) << " | " << ms(row.traj)
                   << " | " << ms(row.loco) << " | " << ms(row.manip) << " | " << ms(row.residual) << " | "
@@ -193,7 +189,7 @@ int runBench(const std::vector<std::string>& args) {
             << " ms, steering " << ms(row.steerS) << " ms, cache hits " << num(row.cacheHits) << "; guide "
             << ms(row.guideS) << " ms in " << num(row.guideExpansions) << " expansions; learn + path "
             << ms(row.stageOne) << " ms";
-          if (const double t1 = stageOneTargetSeconds(scene.name); t1 > 0)
+          if (const double t1 = targetsOf(scene.name).stageOne; t1 > 0)
             p << " (target " << static_cast<int>(t1 * 1e3) << ")";
           profiles.push_back(p.str());
         }
@@ -202,7 +198,7 @@ int runBench(const std::vector<std::string>& args) {
         j["planner"] = pl;
         j["runs"] = runs;
         j["fps"] = fps[i];
-        if (targetSeconds(scene.name) > 0) j["target_total_s"] = targetSeconds(scene.name);
+        if (target > 0) j["target_total_s"] = target;
         all.push_back(j);
       }
     }

@@ -111,12 +111,13 @@ Trajectory sampleTrajectory(const Space& space, const Path& path, double vMax, d
   tr.vMax = vMax;
   tr.aMax = aMax;
   tr.fps = fps;
-  tr.length = path.length(space);
+  const std::vector<double> lengths = segmentLengths(space, path.waypoints);
+  tr.length = 0;
+  for (double l : lengths) tr.length += l;
   tr.duration = trapezoidDuration(tr.length, vMax, aMax);
   const long n = static_cast<long>(std::floor(tr.duration * fps + 1e-9)) + 1;
   for (long k = 0; k < n; ++k) tr.times.push_back(k / fps);
   if (tr.times.back() < tr.duration - 1e-9) tr.times.push_back(tr.duration);
-  const std::vector<double> lengths = segmentLengths(space, path.waypoints);
   for (double t : tr.times) {
     const double s = trapezoidArc(t, tr.length, vMax, aMax);
     tr.arc.push_back(s);
