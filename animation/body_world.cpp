@@ -16,13 +16,15 @@ constexpr double kRegionSlack = 1e-3;
 
 }  // namespace
 
-BodyWorld::BodyWorld(const Scene& scene) : BodyWorld(scene, nullptr) {}
+BodyWorld::BodyWorld(const Scene& scene) : BodyWorld(scene, nullptr, nullptr) {}
 
-BodyWorld::BodyWorld(const Scene& scene, const Animation& around) : BodyWorld(scene, &around) {}
+BodyWorld::BodyWorld(const Scene& scene, const Animation& around) : BodyWorld(scene, &around, nullptr) {}
+
+BodyWorld::BodyWorld(const Scene& scene, CollisionWorld& environment) : BodyWorld(scene, nullptr, &environment) {}
 
 BodyWorld::~BodyWorld() = default;
 
-BodyWorld::BodyWorld(const Scene& scene, const Animation* around)
+BodyWorld::BodyWorld(const Scene& scene, const Animation* around, CollisionWorld* environment)
     : scene_(scene), world_(std::make_unique<CollisionWorld>()) {
   objectBox_ = boundsOf(scene.object.collisionShapes);
   for (const CharacterInstance& ci : scene.characters) {
@@ -55,8 +57,12 @@ BodyWorld::BodyWorld(const Scene& scene, const Animation* around)
     }
     region_ = std::make_unique<CoverageGrid>(boxes, magic::kRegionCell, magic::kRegionMaxCells);
   }
-  addEnvironment(true);
-  world_->finalize();
+  if (environment) {
+    world_->shareEnvironment(*environment);
+  } else {
+    addEnvironment(true);
+    world_->finalize();
+  }
   object_ = world_->addGroup(scene.object.collisionShapes, "object");
   everything_.push_back(object_);
   for (const CharacterInstance& ci : scene.characters) {

@@ -1,9 +1,10 @@
 #pragma once
 // The full-body collision world of stages II–III: the environment, every rigid body of every character and the
 // carried object, with the pairs that can never matter filtered out (adjacent links, pairs already touching in
-// the character's rest pose, and each grasping hand with the object it holds). Built for one animation, it keeps
-// only the environment near where that animation moves: a scene's BVH of 150 k triangles takes 200 ms to build,
-// the few thousand the characters pass by a few.
+// the character's rest pose, and each grasping hand with the object it holds). A scene's BVH of 150 k triangles
+// takes 200 ms to build: the pipeline borrows the planner's, built with the scene; built on its own for one
+// animation, the world keeps only the environment near where that animation moves (the few thousand triangles
+// the characters pass by).
 #include <memory>
 #include <vector>
 
@@ -34,6 +35,9 @@ public:
   /// around them). A placement that leaves that region first adds the rest, so every answer is the whole
   /// environment's.
   BodyWorld(const Scene& scene, const Animation& around);
+  /// The whole environment, shared with `environment` (a world holding exactly the scene's environment, built
+  /// already: the planner's), so nothing is built here.
+  BodyWorld(const Scene& scene, CollisionWorld& environment);
   ~BodyWorld();
 
   /// Places character c at configuration q (size model.nq()). Place bodies and the object through this class
@@ -83,7 +87,7 @@ private:
     std::vector<char> moved;      // per joint, in the last placement
     std::vector<int> movedJoints;  // the same as a list
   };
-  BodyWorld(const Scene& scene, const Animation* around);
+  BodyWorld(const Scene& scene, const Animation* around, CollisionWorld* environment);
   // The environment's triangles, only those near the region when `near`, only the others when not.
   void addEnvironment(bool near);
   // Adds the rest of the environment when one of n bodies (or the object) of `boxes` placed at `poses` leaves

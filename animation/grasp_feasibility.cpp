@@ -195,7 +195,9 @@ GraspFeasibility::GraspFeasibility(const Scene& scene, const std::vector<Clip>& 
   if (options.checkTrunk || !forearms.empty()) {
     clearance_ = std::make_unique<Clearance>();
     if (!forearms.empty()) {  // only the forearms meet the environment here
-      for (const EnvironmentItem& it : scene.environment) clearance_->world.addStatic(*it.mesh, it.pose, it.name);
+      if (options.environment) clearance_->world.shareEnvironment(*options.environment);
+      else
+        for (const EnvironmentItem& it : scene.environment) clearance_->world.addStatic(*it.mesh, it.pose, it.name);
       clearance_->forearms = clearance_->world.addGroup(forearms, "forearms");
     }
     clearance_->world.finalize();

@@ -55,6 +55,9 @@ struct GraspFeasibilityOptions {
   bool checkTrunk = true;
   /// Also keep each mannequin's grasping hand and the end of its forearm off the environment.
   bool checkForearms = true;
+  /// A world holding exactly the scene's environment (the planner's) whose BVH the forearm test shares, read
+  /// during construction only; null: built here.
+  CollisionWorld* environment = nullptr;
 };
 
 class GraspFeasibility {

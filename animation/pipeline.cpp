@@ -15,12 +15,15 @@ double since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 Pipeline::Pipeline(const Scene& scene, PipelineOptions options) : scene_(scene), options_(std::move(options)) {
+  planning_ = std::make_unique<planner::PathPlanning>(scene_, options_.planning);
   if (options_.graspFeasibility && !options_.planning.configurationFilter) {
     library_ = loadLibrary(options_.motions);
-    options_.planning.configurationFilter = makeGraspFeasibilityFilter(scene_, library_);
+    GraspFeasibilityOptions feasibility;
+    feasibility.environment = &planning_->space().world();  // one environment BVH for the scene, not two
+    options_.planning.configurationFilter = makeGraspFeasibilityFilter(scene_, library_, feasibility);
     if (options_.planning.filterStep == 0) options_.planning.filterStep = magic::kGraspFilterStep;
+    planning_->setConfigurationFilter(options_.planning.configurationFilter, options_.planning.filterStep);
   }
-  planning_ = std::make_unique<planner::PathPlanning>(scene_, options_.planning);
 }
 
 Pipeline::~Pipeline() = default;
@@ -91,7 +94,7 @@ bool Pipeline::tune(const planner::StopFn& stop) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   Animation tuned = untuned_;  // rerunnable: always tune what GENERATEANIMATION made
-  world_ = std::make_unique<BodyWorld>(scene_, tuned);  // the environment near this animation
+  world_ = std::make_unique<BodyWorld>(scene_, planning_->space().world());  // the planner's environment BVH
   ResidualReport before = findResidualCollisions(*world_, tuned);
   // Each retry tunes with its own stream of the one seed.
   TuningReport report =

@@ -584,7 +584,9 @@ struct CollisionWorld::Impl {
   std::unique_ptr<BulletMachinery> bullet;  ///< made by the first allContacts()
 
   TriangleMesh staticMesh;  ///< every addStatic() so far, in the world frame
-  std::unique_ptr<TriSoup> env;
+  std::shared_ptr<const TriSoup> env;  ///< read only once built, so other worlds may share it
+  std::size_t sharedPolygons = 0;      ///< polygons of a shared environment (staticMesh is then empty)
+  bool shared = false;
   std::unique_ptr<btCollisionObject> envObject;
   bool envDirty = true;
 
@@ -608,11 +610,16 @@ struct CollisionWorld::Impl {
   void finalize() {
     if (!envDirty) return;
     envDirty = false;
+    env = std::make_shared<const TriSoup>(staticMesh);
+    makeEnvObject();
+  }
+
+  void makeEnvObject() {
     envObject.reset();
-    env = std::make_unique<TriSoup>(staticMesh);
     if (env->empty()) return;
     envObject = std::make_unique<btCollisionObject>();
-    envObject->setCollisionShape(env->bvh.get());
+    // Bullet's queries only read the shape; the object wants a mutable pointer.
+    envObject->setCollisionShape(const_cast<btBvhTriangleMeshShape*>(env->bvh.get()));
   }
 
   bool isIgnored(GroupId a, GroupId b) const {
@@ -830,6 +837,7 @@ CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
 CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::addStatic(const TriangleMesh& mesh, const Pose& pose, const std::string& name) {
+  if (impl_->shared) throw Error("CollisionWorld: addStatic(" + name + ") on a world that shares another's environment");
   impl_->staticMesh.append(mesh, pose);
   impl_->envDirty = true;
   ++revision_;
@@ -837,7 +845,21 @@ void CollisionWorld::addStatic(const TriangleMesh& mesh, const Pose& pose, const
 
 void CollisionWorld::finalize() { impl_->finalize(); }
 
-std::size_t CollisionWorld::staticPolygonCount() const { return impl_->staticMesh.polygonCount(); }
+void CollisionWorld::shareEnvironment(CollisionWorld& from) {
+  if (impl_->shared || impl_->staticMesh.polygonCount() > 0)
+    throw Error("CollisionWorld: shareEnvironment on a world that has an environment already");
+  from.finalize();
+  impl_->env = from.impl_->env;
+  impl_->sharedPolygons = from.staticPolygonCount();
+  impl_->shared = true;
+  impl_->envDirty = false;
+  impl_->makeEnvObject();
+  ++revision_;
+}
+
+std::size_t CollisionWorld::staticPolygonCount() const {
+  return impl_->shared ? impl_->sharedPolygons : impl_->staticMesh.polygonCount();
+}
 
 GroupId CollisionWorld::addGroup(const std::vector<Shape>& shapes, const std::string& name) {
   ++revision_;

@@ -33,6 +33,10 @@ public:
   void addStatic(const TriangleMesh& mesh, const Pose& pose = Pose::Identity(), const std::string& name = "");
   /// Builds the BVH of all static meshes added so far.
   void finalize();
+  /// Uses the environment of `from` (finalized first) instead of one of its own: the BVH is shared, not copied
+  /// or rebuilt (the planner's world lends a scene's 150 k triangles to the animation's). Only on a world with no
+  /// statics yet, and none may be added after.
+  void shareEnvironment(CollisionWorld& from);
   std::size_t staticPolygonCount() const;
 
   /// Adds a movable group made of shapes (primitives are exact; Kind::Mesh shapes keep their concave shape).

@@ -48,6 +48,13 @@ PathPlanning::PathPlanning(const Scene& scene, PathPlanningOptions options)
   smoothRng_ = Rng(seed_ ^ 0x5DEECE66Dull);
 }
 
+void PathPlanning::setConfigurationFilter(ConfigurationFilter filter, double filterStep) {
+  options_.configurationFilter = std::move(filter);
+  options_.filterStep = filterStep;
+  space_->setFilter(options_.configurationFilter);
+  space_->setFilterStep(filterStep);
+}
+
 std::string PathPlanning::fingerprint() const {
   nlohmann::json j = sceneToJson(scene_);
   j.erase("parameters");  // the planner's seed or frame rate don't change what the roadmap means

@@ -75,6 +75,9 @@ public:
   std::string fingerprint() const;
 
   ReducedSpace& space() { return *space_; }
+  /// Installs PathPlanningOptions::configurationFilter and filterStep after construction (a filter that shares
+  /// this planner's collision world); before learning.
+  void setConfigurationFilter(ConfigurationFilter filter, double filterStep);
   Planner& planner() { return *planner_; }
   const Roadmap& roadmap() const { return planner_->roadmap(); }
   const GuidePath& guide() const { return guide_; }

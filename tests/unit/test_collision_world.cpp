@@ -375,6 +375,49 @@ TEST(CollisionWorld, RebuildsAfterMoreStatic) {
   EXPECT_EQ(w.staticPolygonCount(), 24u);
 }
 
+TEST(CollisionWorld, SharedEnvironmentAnswersAsItsOwn) {
+  // The animation's world borrows the planner's BVH: every answer against the environment must be the same as
+  // with a copy of its own, contacts included, and the lender keeps working.
+  CollisionWorld lender, own, borrower;
+  for (CollisionWorld* w : {&lender, &own}) {
+    w->addStatic(uShape(), makePose(Vec3(0, 0, 0)));
+    w->addStatic(floorGrid(), makePose(Vec3(0, 0, -0.01)));
+  }
+  const GroupId l = lender.addGroup({makeSphere(0.3)});
+  borrower.shareEnvironment(lender);
+  EXPECT_EQ(borrower.staticPolygonCount(), lender.staticPolygonCount());
+  EXPECT_THROW(borrower.addStatic(boxMesh(Vec3::Constant(0.5))), Error);
+  CollisionWorld again;
+  again.addStatic(boxMesh(Vec3::Constant(0.5)));
+  EXPECT_THROW(again.shareEnvironment(lender), Error);  // it has an environment of its own
+  Rng rng(7);
+  int hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Shape shape = randomPrimitive(rng);
+    const GroupId a = own.addGroup({shape}), b = borrower.addGroup({shape});
+    const Pose pose = randomPose(rng, 0.8);
+    own.setPose(a, pose);
+    borrower.setPose(b, pose);
+    const bool hit = own.collidesWithEnvironment(a);
+    ASSERT_EQ(borrower.collidesWithEnvironment(b), hit) << "sample " << i;
+    hits += hit;
+    own.setEnabled(a, false);
+    borrower.setEnabled(b, false);
+  }
+  EXPECT_GT(hits, 30);
+  EXPECT_LT(hits, 270);
+  const GroupId a = own.addGroup({makeSphere(0.2)}), b = borrower.addGroup({makeSphere(0.2)});
+  own.setPose(a, makePose(Vec3(0, 0, 0.15)));
+  borrower.setPose(b, makePose(Vec3(0, 0, 0.15)));  // 0.05 into the U's base bar
+  const std::vector<Contact> mine = own.allContacts(), lent = borrower.allContacts();
+  ASSERT_EQ(mine.size(), 1u);
+  ASSERT_EQ(lent.size(), 1u);
+  EXPECT_EQ(lent[0].b, CollisionWorld::kEnvironment);
+  EXPECT_NEAR(lent[0].depth, mine[0].depth, 1e-12);
+  lender.setPose(l, makePose(Vec3(0, 0, 0.2)));
+  EXPECT_TRUE(lender.collidesWithEnvironment(l));
+}
+
 TEST(CollisionWorld, ManyPartGroupAnswersAsItsPartsDo) {
   // A group of many parts (a piano of boxes) is placed lazily: only when its box meets something, and against
   // a smaller group only the parts near it. The answers must be those of its parts asked one by one.

@@ -4,6 +4,7 @@
 
 #include "animation/residual_collisions.hpp"
 #include "core/character.hpp"
+#include "core/scene_check.hpp"
 
 using namespace porter;
 using namespace porter::animation;
@@ -93,16 +94,22 @@ TEST(ResidualCollisions, BlocksGroupContiguousFramesPerChain) {
   EXPECT_EQ(adaptBlocks, 2);
 }
 
-TEST(ResidualCollisions, WorldCulledToTheAnimationAnswersAsTheWhole) {
+TEST(ResidualCollisions, CulledAndBorrowedWorldsAnswerAsTheWhole) {
   const Scene s = barScene();
   const Animation a = walkUnderBar(s, 21);
-  BodyWorld whole(s), culled(s, a);
+  const std::unique_ptr<CollisionWorld> planner = makeCollisionWorld(s);  // what the pipeline lends
+  BodyWorld whole(s), culled(s, a), borrowed(s, *planner);
   EXPECT_TRUE(culled.culled());
-  const ResidualReport r = findResidualCollisions(whole, a), rc = findResidualCollisions(culled, a);
-  ASSERT_EQ(r.collisions.size(), rc.collisions.size());
-  for (std::size_t i = 0; i < r.collisions.size(); ++i) {
-    EXPECT_EQ(r.collisions[i].frame, rc.collisions[i].frame);
-    EXPECT_EQ(r.collisions[i].chain, rc.collisions[i].chain);
+  EXPECT_FALSE(borrowed.culled());
+  const ResidualReport r = findResidualCollisions(whole, a);
+  ASSERT_FALSE(r.collisions.empty());
+  for (BodyWorld* w : {&culled, &borrowed}) {
+    const ResidualReport rc = findResidualCollisions(*w, a);
+    ASSERT_EQ(r.collisions.size(), rc.collisions.size());
+    for (std::size_t i = 0; i < r.collisions.size(); ++i) {
+      EXPECT_EQ(r.collisions[i].frame, rc.collisions[i].frame);
+      EXPECT_EQ(r.collisions[i].chain, rc.collisions[i].chain);
+    }
   }
   EXPECT_TRUE(culled.culled());  // the animation stayed in its region
 }
