@@ -99,6 +99,7 @@ BodyWorld::BodyWorld(const Scene& scene, const Animation* around, CollisionWorld
     for (int b = 0; b < m.numBodies(); ++b) allBodies_.back()[b] = b;
     groups_.push_back(std::move(gs));
     placed_.push_back(Placement{VecX(), Data(m), std::vector<char>(m.numJoints(), 0), {}});
+    frames_.emplace_back();
   }
   // A grasping hand touches the object by design, and so does the end of its forearm: the forearm's capsule
   // reaches the wrist centre, which sits a hand's half-thickness (1.5 cm) off the held surface, less than the
@@ -218,8 +219,39 @@ void BodyWorld::placeCharacter(int c, const VecX& q) {
     }
     return;
   }
+  moveJoints(c, q, false);
+}
+
+void BodyWorld::placeCharacter(int c, const VecX& q, const Animation& near, int k) {
+  const Model& m = scene_.characters[c].character->model;
+  Placement& p = placed_[c];
+  const Joint& root = m.joints().front();
+  const auto sameRoot = [&](const VecX& a) {
+    return std::equal(a.data() + root.idxQ, a.data() + root.idxQ + root.nq, q.data() + root.idxQ);
+  };
+  // Where the character stands now (the same frame): moving the few joints that differ is as cheap.
+  if (p.q.size() == q.size() && sameRoot(p.q)) return moveJoints(c, q, false);
+  const VecX& frame = near.characters[c][k];
+  if (!sameRoot(frame)) return placeCharacter(c, q);  // not a blend of that frame after all
+  std::vector<std::unique_ptr<Placement>>& memo = frames_[c];
+  if (memo.size() < std::size_t(near.numFrames())) memo.resize(near.numFrames());
+  std::unique_ptr<Placement>& at = memo[k];
+  if (!at) at = std::make_unique<Placement>(Placement{VecX(), Data(m), {}, {}});
+  if (at->q.size() != frame.size() || at->q != frame) {  // first visit, or the frame was written since
+    forwardKinematics(m, at->data, frame);
+    at->q = frame;
+  }
+  p.q = at->q;
+  p.data.jointFrames = at->data.jointFrames;  // same sizes: copies, no allocation
+  p.data.bodyPoses = at->data.bodyPoses;
+  moveJoints(c, q, true);
+}
+
+void BodyWorld::moveJoints(int c, const VecX& q, bool everyBody) {
   // Only the joints whose coordinates changed, and those below them, move: tuning changes an arm or the spine
   // and asks again. The products are forwardKinematics' own, so the poses are the same to the bit.
+  const Model& m = scene_.characters[c].character->model;
+  Placement& p = placed_[c];
   const auto& joints = m.joints();
   p.movedJoints.clear();
   for (int k = 0; k < m.numJoints(); ++k) {
@@ -228,8 +260,9 @@ void BodyWorld::placeCharacter(int c, const VecX& q) {
                  !std::equal(q.data() + j.idxQ, q.data() + j.idxQ + j.nq, p.q.data() + j.idxQ);
     if (p.moved[k]) p.movedJoints.push_back(k);
   }
-  forwardKinematics(m, p.data, q, p.movedJoints);
+  if (!p.movedJoints.empty()) forwardKinematics(m, p.data, q, p.movedJoints);
   p.q = q;
+  if (everyBody) std::fill(p.moved.begin(), p.moved.end(), 1);
   if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size(), p.moved.data());
   for (int b = 0; b < m.numBodies(); ++b)
     if (p.moved[b]) {
@@ -246,7 +279,7 @@ void BodyWorld::placeObject(const Pose& pose) {
 
 void BodyWorld::placeFrame(const Animation& anim, int k) {
   placeObject(anim.object[k]);
-  for (int c = 0; c < numCharacters(); ++c) placeCharacter(c, anim.characters[c][k]);
+  for (int c = 0; c < numCharacters(); ++c) placeCharacter(c, anim.characters[c][k], anim, k);
 }
 
 Chain BodyWorld::chainOf(int c, int b) const { return scene_.characters[c].character->model.joint(b).group; }

@@ -44,8 +44,11 @@ public:
   /// only: a pose set on a group through world() directly is not seen (a body whose joints keep their values
   /// stays where the last placement put it, and queries cull by the bounds of the last placement).
   void placeCharacter(int c, const VecX& q);
+  /// The same for a q that differs from frame k of `near` in a few joints only (tuning's blends): each frame's
+  /// placement is remembered, so coming back to a frame moves those joints only, not the whole body.
+  void placeCharacter(int c, const VecX& q, const Animation& near, int k);
   void placeObject(const Pose& pose);
-  /// Places everything as at frame k of the animation.
+  /// Places everything as at frame k of the animation (placements remembered per frame, as above).
   void placeFrame(const Animation& anim, int k);
 
   /// Group of body b of character c, and of the object.
@@ -88,6 +91,9 @@ private:
     std::vector<int> movedJoints;  // the same as a list
   };
   BodyWorld(const Scene& scene, const Animation* around, CollisionWorld* environment);
+  // Places character c at q from its current placement, moving the joints that differ (every body's pose set
+  // again when everyBody: the placement was just copied from another frame's).
+  void moveJoints(int c, const VecX& q, bool everyBody);
   // The environment's triangles, only those near the region when `near`, only the others when not.
   void addEnvironment(bool near);
   // Adds the rest of the environment when one of n bodies (or the object) of `boxes` placed at `poses` leaves
@@ -108,6 +114,7 @@ private:
   Box objectBox_;
   std::unique_ptr<CoverageGrid> region_;     // null: the whole environment is in
   std::vector<Placement> placed_;
+  std::vector<std::vector<std::unique_ptr<Placement>>> frames_;  // [c][frame]: that frame's placement, when known
   std::vector<std::pair<Vec3, Vec3>> groupBox_;  // per group: world bounds where it was last placed
   std::vector<char> skip_;                       // per group: scratch of bodiesCollide
   std::vector<GroupId> mine_, others_;

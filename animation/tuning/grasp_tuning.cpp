@@ -74,32 +74,40 @@ private:
   // asked (a warp touches the frames near its block only).
   const VecX& original(int c, int k) const { return anim_.characters[c][k]; }
   double originalSwivel(int l, int k);
+  const Pose& originalShoulder(int l, int k);  // loop l's shoulder frame (what carries it doesn't move)
   std::vector<std::vector<double>> swivel_;
-  std::vector<std::vector<char>> swivelKnown_;
+  std::vector<std::vector<Pose>> shoulder_;
+  std::vector<std::vector<char>> swivelKnown_;  // swivel_ and shoulder_ known
   // The candidate under test and the configuration it gives at one frame.
   LoopSample s_;
   std::vector<VecX> q_;
   Pose obj_;
   int lo_ = -1, hi_ = -1;
   int placed_ = -1;  // the frame the world holds (anim_ as it is), -1 when unknown
-  std::vector<Pose> shoulder_;  // per loop: its shoulder frame at frame shoulderFrame_ of the original
-  int shoulderFrame_ = -1;
 };
 
 void GraspTuner::snapshot() {
   const int nl = static_cast<int>(loops_.loops().size());
   swivel_.assign(nl, std::vector<double>(anim_.numFrames()));
   swivelKnown_.assign(nl, std::vector<char>(anim_.numFrames(), 0));
+  shoulder_.assign(nl, std::vector<Pose>(anim_.numFrames()));
   q_.resize(anim_.numCharacters());
-  shoulderFrame_ = -1;
 }
 
 double GraspTuner::originalSwivel(int l, int k) {
   if (!swivelKnown_[l][k]) {
-    swivel_[l][k] = loops_.swivel(l, original(loops_.loops()[l].character, k));
+    const VecX& q = original(loops_.loops()[l].character, k);
+    swivel_[l][k] = loops_.swivel(l, q);
+    shoulder_[l][k] = loops_.shoulderFrame(l, q);
     swivelKnown_[l][k] = 1;
   }
   return swivel_[l][k];
+}
+
+const Pose& GraspTuner::originalShoulder(int l, int k) {
+  // The arms move, what carries the shoulders stays; swivelKnown_ tells this one is known too.
+  if (!swivelKnown_[l][k]) originalSwivel(l, k);
+  return shoulder_[l][k];
 }
 
 // Frame k at blend a: the object displaced by a of the sample, the swivels shifted by a of theirs, and every loop
@@ -108,11 +116,6 @@ bool GraspTuner::blend(int k, double a) {
   obj_ = displaced(anim_.object[k], s_, a);
   for (int ci : carriers_) q_[ci] = original(ci, k);
   const int nl = static_cast<int>(loops_.loops().size());
-  if (shoulderFrame_ != k) {  // the arms move, what carries the shoulders stays: once per frame
-    shoulder_.resize(nl);
-    for (int l = 0; l < nl; ++l) shoulder_[l] = loops_.shoulderFrame(l, original(loops_.loops()[l].character, k));
-    shoulderFrame_ = k;
-  }
   for (int l = 0; l < nl; ++l) {
     const GraspLoop& loop = loops_.loops()[l];
     double turn = 0;
@@ -124,7 +127,8 @@ bool GraspTuner::blend(int k, double a) {
       }
     if (!moved) continue;
     const double phi = originalSwivel(l, k) + turn;
-    if (!loops_.close(l, q_[loop.character], obj_, phi, original(loop.character, k), shoulder_[l])) return false;
+    if (!loops_.close(l, q_[loop.character], obj_, phi, original(loop.character, k), originalShoulder(l, k)))
+      return false;
   }
   return true;
 }
@@ -133,10 +137,10 @@ void GraspTuner::place(int k) {
   if (placed_ != k)  // the characters that don't carry, as the animation has them (they stay as placed)
     for (int c = 0; c < anim_.numCharacters(); ++c)
       if (std::find(carriers_.begin(), carriers_.end(), c) == carriers_.end())
-        world_.placeCharacter(c, anim_.characters[c][k]);
+        world_.placeCharacter(c, anim_.characters[c][k], anim_, k);
   placed_ = k;
   world_.placeObject(obj_);
-  for (int ci : carriers_) world_.placeCharacter(ci, q_[ci]);
+  for (int ci : carriers_) world_.placeCharacter(ci, q_[ci], anim_, k);
 }
 
 // Horizontal unit vector from where the carriers' grasp chains and the object touch the environment in frames

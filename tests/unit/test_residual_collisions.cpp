@@ -125,3 +125,35 @@ TEST(ResidualCollisions, PlacementOutsideTheRegionBringsTheRestOfTheEnvironment)
   EXPECT_FALSE(world.culled());
   EXPECT_TRUE(world.chainCollides(0, Chain::Adaptability));
 }
+
+TEST(ResidualCollisions, RememberedFramePlacementsAnswerAsFreshOnes) {
+  // Tuning comes back to frames again and again and writes some of them: every answer must be the one a world
+  // that never saw the frame before gives.
+  const Scene s = barScene();
+  Animation a = walkUnderBar(s, 21);
+  const Model& m = s.characters[0].character->model;
+  int bend = -1;  // a spine or neck coordinate: bending it moves the head in or out of the bar
+  for (int j = 1; j < m.numJoints() && bend < 0; ++j)
+    if (m.joint(j).group == Chain::Adaptability && m.joint(j).nq > 0) bend = m.joint(j).idxQ;
+  ASSERT_GE(bend, 0);
+  BodyWorld world(s);
+  Rng rng(3);
+  int differ = 0;
+  for (int visit = 0; visit < 120; ++visit) {
+    const int k = rng.uniformInt(0, a.numFrames() - 1);
+    if (visit % 3 == 2) a.characters[0][k][bend] = rng.uniform(-0.8, 0.8);  // the frame is written
+    VecX q = a.characters[0][k];
+    if (visit % 2) q[bend] += 0.3;  // a blend of that frame
+    world.placeObject(a.object[k]);
+    if (visit % 2) world.placeCharacter(0, q, a, k);
+    else world.placeFrame(a, k);
+    BodyWorld fresh(s);
+    fresh.placeObject(a.object[k]);
+    fresh.placeCharacter(0, q);
+    for (Chain chain : {Chain::Locomotion, Chain::Grasp, Chain::Adaptability})
+      ASSERT_EQ(world.chainCollides(0, chain), fresh.chainCollides(0, chain)) << "visit " << visit << " frame " << k;
+    differ += world.chainCollides(0, Chain::Adaptability);
+  }
+  EXPECT_GT(differ, 5);  // the head met the bar on some visits and not on others
+  EXPECT_LT(differ, 115);
+}
