@@ -21,6 +21,22 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The arm a mannequin carries with when the grasp leaves the swivel free: its own rest posture (upper arm a little
+// out from the flank, elbow a little bent), the wrist weighted less. Comfort at the joints' zero (the arm hanging
+// straight, the wrist straight) puts the elbow back along the flank and the forearm of a box held at the waist
+// through the belly: on the columns, some 450 frames of residual self-collision, against none with this.
+HumanArmComfort carryingComfort(const Character& ch, const Arm& arm) {
+  HumanArmComfort c;
+  c.posture.resize(7);
+  int i = 0;
+  for (int j : arm.joints) {
+    const Joint& jt = ch.model.joint(j);
+    for (int d = 0; d < jt.nq && i < 7; ++d) c.posture[i++] = ch.rest[jt.idxQ + d];
+  }
+  c.wristWeight = magic::kCarryWristWeight;
+  return c;
+}
+
 // 64-bit digest of everything in a motion library that a locomotion controller reads.
 class Digest {
 public:
@@ -196,7 +212,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
     const Arm* arm = findArm(ch, g.arm);
     std::unique_ptr<HumanArmIK> human;
     std::unique_ptr<RobotIK> robot;  // analytic 6R when the arm fits it, numerical otherwise
-    if (ch.kind == CharacterKind::Mannequin) human = std::make_unique<HumanArmIK>(ch.model, *arm);
+    if (ch.kind == CharacterKind::Mannequin) human = std::make_unique<HumanArmIK>(ch.model, *arm, carryingComfort(ch, *arm));
     else robot = std::make_unique<RobotIK>(ch.model, *arm);
     IkOptions opt;
     Data d(ch.model);

@@ -25,6 +25,9 @@ constexpr int kShrugSteps = 4;
 constexpr std::size_t kControllersKept = 8;
 /// Frames of a grasp loop between two questions to a stop function (a question costs less than a frame's IK).
 constexpr int kStopCheckFrames = 64;
+/// Weight of the wrist against the shoulder in the arms' comfort (HumanArmComfort): below 1, a carrying hand
+/// bends its wrist before the elbow swings in against the belly.
+constexpr double kCarryWristWeight = 0.5;
 }  // namespace magic
 
 struct GenerateReport {

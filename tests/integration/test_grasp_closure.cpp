@@ -49,7 +49,44 @@ void closesEveryFrame(const std::string& name, std::uint64_t seed, bool checkRob
             << plan.space().filterChecks() << ", foot sliding " << rep.footSlidingPerStep << " m/step\n";
 }
 
+// Frames where a mannequin's forearm is inside its own pelvis, spine or head, in stage II's animation.
+int forearmsInTrunk(const std::string& name, std::uint64_t seed) {
+  const Scene s = scene(name);
+  PipelineOptions o;
+  o.planning.seed = seed;
+  Pipeline pipeline(s, o);
+  pipeline.learn();
+  EXPECT_TRUE(pipeline.plan()) << pipeline.reason();
+  EXPECT_TRUE(pipeline.animate()) << pipeline.reason();
+  const Animation& anim = pipeline.untunedAnimation();
+  BodyWorld world(s, pipeline.planning().space().world());
+  int frames = 0;
+  for (int k = 0; k < anim.numFrames(); ++k) {
+    world.placeFrame(anim, k);
+    bool hit = false;
+    for (int c = 0; c < world.numCharacters() && !hit; ++c) {
+      const Model& m = s.characters[c].character->model;
+      for (int f = 0; f < m.numBodies() && !hit; ++f) {
+        if (m.body(f).name.find("forearm") == std::string::npos) continue;
+        for (int b = 0; b < m.numBodies() && !hit; ++b)
+          if (b == 0 || m.joint(b).group == DofGroup::Adaptability)
+            hit = world.world().collides(world.group(c, f), world.group(c, b));
+      }
+    }
+    frames += hit;
+  }
+  return frames;
+}
+
 }  // namespace
+
+// The arms carry as the mannequin stands at rest, the elbows by the flanks: a slab held at the waist by two
+// carriers leaves every forearm outside the belly (with comfort at the joints' zero, some 220 frames of 709 had
+// one through it, for TUNING to swivel out).
+TEST(GenerateAnimation, CarryingForearmsStayOutOfTheTrunk) {
+  EXPECT_EQ(forearmsInTrunk("columns", 1), 0);
+  EXPECT_EQ(forearmsInTrunk("workout", 2), 0);
+}
 
 TEST(GraspClosure, Office) { closesEveryFrame("office", 1); }
 TEST(GraspClosure, Workout) { closesEveryFrame("workout", 2); }
