@@ -21,6 +21,7 @@ constexpr double kRootMerge = 1e-13;     // rad: limit roots closer than this ar
 using ikmath::angleWithin;
 using ikmath::eulerZyx;
 using ikmath::solveTrig;
+using ikmath::wrap;
 
 Mat3 rotAbout(const Vec3& axis, double a) { return Eigen::AngleAxisd(a, axis).toRotationMatrix(); }
 
@@ -43,6 +44,21 @@ bool eulerWithin(const Mat3& R, const double* lo, const double* hi, const Vec3& 
     found = true;
   }
   return found;
+}
+
+// Whether eulerWithin(R, lo, hi, 0, 0, ...) would find a triple, without choosing between the two: each angle
+// is computed only when a test needs it (the interval scans ask this at every arc's midpoint).
+bool eulerFits(const Mat3& R, const double* lo, const double* hi) {
+  double unused;
+  auto in = [&](int i, double a) { return angleWithin(a, lo[i], hi[i], 0, 0, unused); };
+  const double a0 = std::atan2(R(2, 1), R(2, 2));
+  const bool x0 = in(0, a0), y0 = in(0, wrap(a0 + kPi));  // triples 0 and 1 of eulerZyx
+  if (!x0 && !y0) return false;
+  const double a1 = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  const bool x1 = x0 && in(1, a1), y1 = y0 && in(1, wrap(kPi - a1));
+  if (!x1 && !y1) return false;
+  const double a2 = std::atan2(R(1, 0), R(0, 0));
+  return (x1 && in(2, a2)) || (y1 && in(2, wrap(a2 + kPi)));
 }
 
 // Roots in phi of "an Euler angle of M0 + cos(phi) Mc + sin(phi) Ms equals one of its limits". With
@@ -80,7 +96,7 @@ void limitRoots(const Mat3& M0, const Mat3& Mc, const Mat3& Ms, const Limits& L,
 // The point of [lo, hi] nearest (on the circle) to phi; `dist` receives the circular distance.
 double nearestIn(const Vec2& iv, double phi, double& dist) {
   const double lo = iv[0], hi = iv[1];
-  const double t = lo + std::fmod(std::fmod(phi - lo, 2 * kPi) + 2 * kPi, 2 * kPi);  // in [lo, lo + 2 pi)
+  const double t = lo + ikmath::fmod2Pi(ikmath::fmod2Pi(phi - lo) + 2 * kPi);  // in [lo, lo + 2 pi)
   if (t <= hi) {
     dist = 0;
     return t;
@@ -97,14 +113,16 @@ struct HumanArmIK::Branch {
   double elbow = 0;
   Mat3 S0, Sc, Ss;  // shoulder rotation Rs(phi) = S0 + cos(phi) Sc + sin(phi) Ss
   Mat3 W0, Wc, Ws;  // wrist rotation, same form
-  std::vector<Vec2> intervals;
+  // Feasible arcs: at most one per pair of limit roots (each is followed by an infeasible arc), 24 roots.
+  std::array<Vec2, 12> intervals;
+  int numIntervals = 0;
 };
 
 struct HumanArmIK::Target {
   Pose shoulderFrame, target;
   Vec3 n, u, v;  // shoulder->wrist direction and the swivel basis, shoulder frame
   Mat3 hand;     // hand orientation in the shoulder frame
-  VecX previous;
+  Angles previous;
   std::array<Branch, 2> branches;
   int numBranches = 0;
 };
@@ -165,7 +183,7 @@ HumanArmIK::HumanArmIK(const Model& model, const Arm& arm, HumanArmComfort comfo
     maxDist_ = std::max(maxDist_, d);
   }
   const double mid = (lo + hi) / 2;
-  bendSign_ = e.dot(localFrame(mid).col(2)) < 0 ? -1 : 1;
+  bendSign_ = e.dot(localFrame(rotAbout(w, mid)).col(2)) < 0 ? -1 : 1;
 
   // Swivel reference from the model at its neutral configuration, in the shoulder joint frame: forward (+X of
   // the character), "down" normal to it, and which side is out (the shoulder's side of the root).
@@ -187,16 +205,16 @@ HumanArmIK::HumanArmIK(const Model& model, const Arm& arm, HumanArmComfort comfo
     p << shoulder_.neutral(), elbow_.neutral(), wrist_.neutral();
   }
   if (p.size() != 7) throw Error("HumanArmIK: comfort posture needs 7 angles");
+  neutral_ << shoulder_.neutral(), elbow_.neutral(), wrist_.neutral();
   comfortShoulder_ = shoulder_.motion(p.segment(0, 3)).linear();
   comfortWrist_ = wrist_.motion(p.segment(4, 3)).linear();
   shoulderWeight_ = comfort.shoulderWeight;
   wristWeight_ = comfort.wristWeight;
 }
 
-Mat3 HumanArmIK::localFrame(double elbow) const {
+Mat3 HumanArmIK::localFrame(const Mat3& bend) const {
   // Upper-arm frame basis: x to the wrist centre, y the elbow axis (normal part), z = x × y in the arm plane.
-  const Vec3 p = elbow_.placement.translation() +
-                 elbow_.placement.linear() * (rotAbout(elbow_.axis, elbow) * wrist_.placement.translation());
+  const Vec3 p = elbow_.placement.translation() + elbow_.placement.linear() * (bend * wrist_.placement.translation());
   Mat3 L;
   L.col(0) = p.normalized();
   L.col(1) = (axisInUpper_ - axisInUpper_.dot(L.col(0)) * L.col(0)).normalized();
@@ -228,7 +246,7 @@ Pose HumanArmIK::shoulderFrame(const Model& model, const VecX& q, const Pose& ba
   return pose * shoulder_.placement;
 }
 
-bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const VecX& arm, Target& t) const {
+bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const Angles& arm, Target& t) const {
   t.shoulderFrame = shoulderFrame;
   t.target = target;
   t.previous = arm;
@@ -249,13 +267,14 @@ bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const Ve
     Branch& b = t.branches[t.numBranches];
     if (!angleWithin(roots[i], lower_[3], upper_[3], arm[3], kLimitTol, b.elbow)) continue;
     // Rs maps the local basis L onto (n, Y, Z), Z = bendSign (cos u + sin v) the bend direction, Y = Z × n.
-    const Mat3 L = localFrame(b.elbow);
+    const Mat3 bend = rotAbout(elbow_.axis, b.elbow);
+    const Mat3 L = localFrame(bend);
     const Vec3 zc = bendSign_ * t.u, zs = bendSign_ * t.v;
     b.S0 = t.n * L.col(0).transpose();
     b.Sc = zc.cross(t.n) * L.col(1).transpose() + zc * L.col(2).transpose();
     b.Ss = zs.cross(t.n) * L.col(1).transpose() + zs * L.col(2).transpose();
     // Rw = (Rs K)^T H with K the fixed elbow-to-wrist rotation, so it has the same form.
-    const Mat3 K = elbow_.placement.linear() * rotAbout(elbow_.axis, b.elbow) * wrist_.placement.linear();
+    const Mat3 K = elbow_.placement.linear() * bend * wrist_.placement.linear();
     b.W0 = K.transpose() * b.S0.transpose() * t.hand;
     b.Wc = K.transpose() * b.Sc.transpose() * t.hand;
     b.Ws = K.transpose() * b.Ss.transpose() * t.hand;
@@ -266,33 +285,31 @@ bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const Ve
 
 bool HumanArmIK::feasible(const Branch& b, double phi) const {
   const double c = std::cos(phi), s = std::sin(phi);
-  Vec3 out;
-  return eulerWithin(b.S0 + c * b.Sc + s * b.Ss, lower_, upper_, Vec3::Zero(), 0, out) &&
-         eulerWithin(b.W0 + c * b.Wc + s * b.Ws, lower_ + 4, upper_ + 4, Vec3::Zero(), 0, out);
+  return eulerFits(b.S0 + c * b.Sc + s * b.Ss, lower_, upper_) &&
+         eulerFits(b.W0 + c * b.Wc + s * b.Ws, lower_ + 4, upper_ + 4);
 }
 
 void HumanArmIK::intervals(Branch& b) const {
   // Feasible swivel set: the limit roots cut the circle into arcs, on each of which every angle stays on one
   // side of each of its limits, so one test at the arc's midpoint classifies the whole arc.
-  double buf[24];
+  double r[24];
   int count = 0;
-  limitRoots(b.S0, b.Sc, b.Ss, {lower_, upper_, cosLower_, sinLower_, cosUpper_, sinUpper_}, buf, count);
+  limitRoots(b.S0, b.Sc, b.Ss, {lower_, upper_, cosLower_, sinLower_, cosUpper_, sinUpper_}, r, count);
   limitRoots(b.W0, b.Wc, b.Ws, {lower_ + 4, upper_ + 4, cosLower_ + 4, sinLower_ + 4, cosUpper_ + 4, sinUpper_ + 4},
-             buf, count);
-  std::vector<double> r(buf, buf + count);
-  std::sort(r.begin(), r.end());
-  r.erase(std::unique(r.begin(), r.end(), [](double x, double y) { return y - x < kRootMerge; }), r.end());
-  b.intervals.clear();
-  const int n = static_cast<int>(r.size());
+             r, count);
+  std::sort(r, r + count);
+  const int n = static_cast<int>(std::unique(r, r + count, [](double x, double y) { return y - x < kRootMerge; }) - r);
+  b.numIntervals = 0;
+  auto push = [&b](double lo, double hi) { b.intervals[b.numIntervals++] = Vec2(lo, hi); };
   if (n == 0) {
-    if (feasible(b, 0)) b.intervals.push_back(Vec2(-kPi, kPi));
+    if (feasible(b, 0)) push(-kPi, kPi);
     return;
   }
   if (n == 1) {
-    if (feasible(b, r[0] + kPi)) b.intervals.push_back(Vec2(r[0], r[0] + 2 * kPi));
+    if (feasible(b, r[0] + kPi)) push(r[0], r[0] + 2 * kPi);
     return;
   }
-  std::vector<char> ok(n);
+  bool ok[24];
   for (int i = 0; i < n; ++i) {
     const double a = r[i], z = i + 1 < n ? r[i + 1] : r[0] + 2 * kPi;
     ok[i] = feasible(b, (a + z) / 2);
@@ -305,7 +322,7 @@ void HumanArmIK::intervals(Branch& b) const {
       break;
     }
   if (start < 0) {
-    b.intervals.push_back(Vec2(-kPi, kPi));
+    push(-kPi, kPi);
     return;
   }
   for (int m = 0; m < n;) {
@@ -321,7 +338,7 @@ void HumanArmIK::intervals(Branch& b) const {
       hi += j + 1 < n ? r[j + 1] - r[j] : r[0] + 2 * kPi - r[j];
       ++m;
     }
-    b.intervals.push_back(Vec2(lo, hi));
+    push(lo, hi);
   }
 }
 
@@ -348,30 +365,24 @@ bool HumanArmIK::anyFeasible(const Branch& b) const {
 
 bool HumanArmIK::reachable(const Pose& shoulderFrame, const Pose& target) const {
   Target t;
-  if (!prepare(shoulderFrame, target, previousAngles(VecX(), IkOptions()), t)) return false;
+  if (!prepare(shoulderFrame, target, neutral_, t)) return false;
   for (int i = 0; i < t.numBranches; ++i)
     if (anyFeasible(t.branches[i])) return true;
   return false;
 }
 
-bool HumanArmIK::anglesAt(const Branch& b, double phi, const VecX& previous, VecX& arm) const {
+bool HumanArmIK::anglesAt(const Branch& b, double phi, const Angles& previous, Angles& arm) const {
   const double c = std::cos(phi), s = std::sin(phi);
   Vec3 as, aw;
   if (!eulerWithin(b.S0 + c * b.Sc + s * b.Ss, lower_, upper_, previous.segment<3>(0), kLimitTol, as)) return false;
   if (!eulerWithin(b.W0 + c * b.Wc + s * b.Ws, lower_ + 4, upper_ + 4, previous.segment<3>(4), kLimitTol, aw))
     return false;
-  arm.resize(7);
   arm << as, b.elbow, aw;
   return true;
 }
 
-IkResult HumanArmIK::finish(const Target& t, const Branch& b, double phi, VecX& arm) const {
+IkResult HumanArmIK::finish(const Target& t, double phi, const Angles& sol, VecX& arm) const {
   IkResult res;
-  VecX sol;
-  if (!anglesAt(b, phi, t.previous, sol)) {
-    res.status = IkResult::JointLimits;
-    return res;
-  }
   // Closing check with the joints' own motions: a degenerate input must fail, not return a wrong pose.
   const Pose hand = t.shoulderFrame * shoulder_.motion(sol.segment(0, 3)) * elbow_.placement *
                     elbow_.motion(sol.segment(3, 1)) * wrist_.placement * wrist_.motion(sol.segment(4, 3)) * grip_;
@@ -387,18 +398,16 @@ IkResult HumanArmIK::finish(const Target& t, const Branch& b, double phi, VecX& 
   return res;
 }
 
-VecX HumanArmIK::previousAngles(const VecX& arm, const IkOptions& opt) const {
+HumanArmIK::Angles HumanArmIK::previousAngles(const VecX& arm, const IkOptions& opt) const {
   if (opt.previous.size() != 0 && opt.previous.size() != 7)
     throw Error("HumanArmIK: IkOptions::previous has " + std::to_string(opt.previous.size()) + " angles, expected 7");
   if (opt.previous.size() == 7) return opt.previous;
   if (arm.size() == 7) return arm;
-  VecX p(7);
-  p << shoulder_.neutral(), elbow_.neutral(), wrist_.neutral();
-  return p;
+  return neutral_;
 }
 
 IkResult HumanArmIK::solveArm(const Pose& shoulderFrame, const Pose& target, VecX& arm, const IkOptions& opt) const {
-  const VecX previous = previousAngles(arm, opt);
+  const Angles previous = previousAngles(arm, opt);
   Target t;
   IkResult res;
   if (!prepare(shoulderFrame, target, previous, t)) return res;  // OutOfReach
@@ -409,30 +418,31 @@ IkResult HumanArmIK::solveArm(const Pose& shoulderFrame, const Pose& target, Vec
   for (int i = 0; i < t.numBranches; ++i) {
     Branch& b = t.branches[i];
     intervals(b);
-    if (b.intervals.empty()) continue;
+    if (b.numIntervals == 0) continue;
     ++solutions;
     // Objective a cos(phi) + b sin(phi): comfort traces plus the pull towards the previous swivel.
     double a = shoulderWeight_ * trace(comfortShoulder_, b.Sc) + wristWeight_ * trace(comfortWrist_, b.Wc);
     double s = shoulderWeight_ * trace(comfortShoulder_, b.Ss) + wristWeight_ * trace(comfortWrist_, b.Ws);
-    std::vector<Vec2> candidates = b.intervals;
+    const Vec2* candidates = b.intervals.data();  // the intervals the swivel may take
+    int numCandidates = b.numIntervals;
     if (opt.previousSwivel) {
       const double p = *opt.previousSwivel;
       a += opt.continuityWeight * std::cos(p);
       s += opt.continuityWeight * std::sin(p);
       // Stay on the interval holding (or nearest to) the previous swivel: no jump across an infeasible gap.
       double bestD = 1e300;
-      for (const Vec2& iv : b.intervals) {
+      for (int k = 0; k < b.numIntervals; ++k) {
         double dist;
-        nearestIn(iv, p, dist);
-        if (dist < bestD) bestD = dist, candidates = {iv};
+        nearestIn(b.intervals[k], p, dist);
+        if (dist < bestD) bestD = dist, candidates = &b.intervals[k], numCandidates = 1;
       }
     }
     // The objective is rho cos(phi - phi*): its maximum on a set is the point nearest phi*.
     const double target = std::atan2(s, a);
     double phi = 0, bestD = 1e300;
-    for (const Vec2& iv : candidates) {
+    for (int k = 0; k < numCandidates; ++k) {
       double dist;
-      const double x = nearestIn(iv, target, dist);
+      const double x = nearestIn(candidates[k], target, dist);
       if (dist < bestD) bestD = dist, phi = x;
     }
     const double value = a * std::cos(phi) + s * std::sin(phi) + opt.continuityWeight * std::cos(b.elbow - previous[3]);
@@ -442,29 +452,31 @@ IkResult HumanArmIK::solveArm(const Pose& shoulderFrame, const Pose& target, Vec
     res.status = IkResult::JointLimits;
     return res;
   }
-  res = finish(t, t.branches[best], bestPhi, arm);
+  Angles sol;
+  if (anglesAt(t.branches[best], bestPhi, previous, sol)) res = finish(t, bestPhi, sol, arm);
+  else res.status = IkResult::JointLimits;
   res.solutions = solutions;
   return res;
 }
 
 IkResult HumanArmIK::solveWithSwivel(const Pose& shoulderFrame, const Pose& target, double phi, VecX& arm,
                                      const IkOptions& opt) const {
-  const VecX previous = previousAngles(arm, opt);
+  const Angles previous = previousAngles(arm, opt);
   Target t;
   IkResult res;
   if (!prepare(shoulderFrame, target, previous, t)) return res;
   int best = -1;
+  Angles sol, bestSol;
   for (int i = 0; i < t.numBranches; ++i) {
-    VecX sol;
     if (!anglesAt(t.branches[i], phi, previous, sol)) continue;
     if (best < 0 || std::abs(t.branches[i].elbow - previous[3]) < std::abs(t.branches[best].elbow - previous[3]))
-      best = i;
+      best = i, bestSol = sol;
   }
   if (best < 0) {
     res.status = IkResult::JointLimits;
     return res;
   }
-  res = finish(t, t.branches[best], phi, arm);
+  res = finish(t, phi, bestSol, arm);
   res.solutions = 1;
   return res;
 }
@@ -472,18 +484,18 @@ IkResult HumanArmIK::solveWithSwivel(const Pose& shoulderFrame, const Pose& targ
 std::vector<SwivelInterval> HumanArmIK::swivelIntervals(const Pose& shoulderFrame, const Pose& target) const {
   Target t;
   std::vector<SwivelInterval> out;
-  if (!prepare(shoulderFrame, target, previousAngles(VecX(), IkOptions()), t)) return out;
+  if (!prepare(shoulderFrame, target, neutral_, t)) return out;
   for (int i = 0; i < t.numBranches; ++i) {
     Branch& b = t.branches[i];
     intervals(b);
-    for (const Vec2& iv : b.intervals) out.push_back(SwivelInterval{iv[0], iv[1], b.elbow});
+    for (int k = 0; k < b.numIntervals; ++k) out.push_back(SwivelInterval{b.intervals[k][0], b.intervals[k][1], b.elbow});
   }
   return out;
 }
 
 double HumanArmIK::swivelOf(const VecX& arm) const {
   const Mat3 Rs = shoulder_.motion(arm.segment(0, 3)).linear();
-  const Mat3 L = localFrame(arm[3]);
+  const Mat3 L = localFrame(rotAbout(elbow_.axis, arm[3]));
   const Vec3 n = Rs * L.col(0), bend = bendSign_ * (Rs * L.col(2));
   const Vec3 u = swivelZero(n), v = outSign_ * n.cross(u);
   return std::atan2(bend.dot(v), bend.dot(u));

@@ -82,15 +82,16 @@ public:
 private:
   struct Target;
   struct Branch;
-  VecX previousAngles(const VecX& arm, const IkOptions& opt) const;
-  bool prepare(const Pose& shoulderFrame, const Pose& target, const VecX& arm, Target& t) const;
+  using Angles = Eigen::Matrix<double, 7, 1>;  // arm angles, fixed size: no allocation per call
+  Angles previousAngles(const VecX& arm, const IkOptions& opt) const;
+  bool prepare(const Pose& shoulderFrame, const Pose& target, const Angles& arm, Target& t) const;
   void intervals(Branch& b) const;
   bool anyFeasible(const Branch& b) const;
   bool feasible(const Branch& b, double phi) const;
-  bool anglesAt(const Branch& b, double phi, const VecX& previous, VecX& arm) const;
-  Mat3 localFrame(double elbow) const;
+  bool anglesAt(const Branch& b, double phi, const Angles& previous, Angles& arm) const;
+  Mat3 localFrame(const Mat3& bend) const;  // bend: the elbow's rotation
   Vec3 swivelZero(const Vec3& n) const;
-  IkResult finish(const Target& t, const Branch& b, double phi, VecX& arm) const;
+  IkResult finish(const Target& t, double phi, const Angles& sol, VecX& arm) const;
 
   std::vector<int> joints_;  // shoulder, elbow, wrist
   std::vector<int> above_;   // joints from the root to the shoulder's parent, root first
@@ -106,6 +107,7 @@ private:
   /// cos and sin of every limit: the swivel's limit roots are solved for each target (the grasp filter asks
   /// thousands of targets), and the limits never change.
   double cosLower_[7], sinLower_[7], cosUpper_[7], sinUpper_[7];
+  Angles neutral_;  // the joints' neutral angles: `previous` when none is given
   Mat3 comfortShoulder_, comfortWrist_;
   double shoulderWeight_, wristWeight_;
 };

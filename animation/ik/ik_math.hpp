@@ -7,6 +7,24 @@
 
 namespace porter::animation::ikmath {
 
+/// std::fmod(x, 2 pi), bit for bit, without the libm call when |x| < 4 pi (the solvers' angles): the quotient
+/// is then 0 or +-1 and the remainder x -+ 2 pi is exact (Sterbenz). x = -2 pi keeps fmod's -0.
+inline double fmod2Pi(double x) {
+  constexpr double P = 2 * kPi;
+  if (x >= 0 && x < 2 * P) return x < P ? x : x - P;
+  if (x < 0 && x > -2 * P && x != -P) return x > -P ? x : x + P;
+  return std::fmod(x, P);
+}
+
+/// core's wrapAngle (into [-pi, pi)), same bits, inline and with fmod2Pi: the solvers wrap sums like a + pi
+/// of angles already in range, so half their wraps would otherwise call fmod.
+inline double wrap(double a) {
+  if (a >= -kPi && a < kPi) return a;
+  a = fmod2Pi(a + kPi);
+  if (a < 0) a += 2 * kPi;
+  return a - kPi;
+}
+
 /// Roots x in [-pi, pi) of a cos x + b sin x = c. Returns how many (0, 1 or 2); a double root counts once.
 /// `slack` lets |c| exceed hypot(a, b) by that relative amount (rounding at full stretch) and clamps.
 inline int solveTrig(double a, double b, double c, std::array<double, 2>& x, double slack = 1e-12) {
@@ -16,9 +34,9 @@ inline int solveTrig(double a, double b, double c, std::array<double, 2>& x, dou
   if (std::abs(k) > 1 + slack) return 0;
   k = std::clamp(k, -1.0, 1.0);
   const double d = std::atan2(b, a), h = std::acos(k);
-  x[0] = wrapAngle(d + h);
+  x[0] = wrap(d + h);
   if (h == 0 || h == kPi) return 1;
-  x[1] = wrapAngle(d - h);
+  x[1] = wrap(d - h);
   return 2;
 }
 
@@ -36,7 +54,7 @@ inline bool rotationAbout(const Vec3& w, const Vec3& u, const Vec3& v, double& x
 inline std::array<Vec3, 2> eulerZyx(const Mat3& R) {
   const double a1 = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
   const double a0 = std::atan2(R(2, 1), R(2, 2)), a2 = std::atan2(R(1, 0), R(0, 0));
-  return {Vec3(a0, a1, a2), Vec3(wrapAngle(a0 + kPi), wrapAngle(kPi - a1), wrapAngle(a2 + kPi))};
+  return {Vec3(a0, a1, a2), Vec3(wrap(a0 + kPi), wrap(kPi - a1), wrap(a2 + kPi))};
 }
 
 /// The representative a + 2 pi k within [lo - tol, hi + tol] closest to `near`; false when there is none.

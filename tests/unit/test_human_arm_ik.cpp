@@ -2,10 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <iostream>
+#include <limits>
 #include <optional>
+#include <vector>
 
 #include "animation/ik/human_arm_ik.hpp"
+#include "animation/ik/ik_math.hpp"
 #include "core/character.hpp"
 #include "core/error.hpp"
 #include "core/kinematics.hpp"
@@ -360,6 +365,30 @@ TEST(HumanArmIK, ContinuousAlongRandomSmoothMotions) {
     // further along a swivel interval before it must move on.
     EXPECT_LT(maxStep, 0.15) << arm.name;
     EXPECT_LT(forced, frames / 1000) << arm.name;
+  }
+}
+
+TEST(HumanArmIK, InlineWrapIsCoresWrapBitForBit) {
+  // The solvers' fmod-free wrap (ik_math.hpp) must give core's wrapAngle and std::fmod to the last bit, the
+  // sign of zero included, or the IK's answers would change.
+  auto bits = [](double x) {
+    std::uint64_t u;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+  };
+  std::vector<double> xs = {0.0, -0.0, kPi, -kPi, 2 * kPi, -2 * kPi, 3 * kPi, -3 * kPi, 4 * kPi, -4 * kPi, 1e300,
+                            -1e300, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()};
+  for (int k = -8; k <= 8; ++k)
+    for (double d : {-1.0, 1.0}) xs.push_back(std::nextafter(k * kPi, d * 1e9));
+  Rng rng(61);
+  for (int i = 0; i < 200000; ++i) xs.push_back(rng.uniform(-5 * kPi, 5 * kPi));
+  for (double x : xs) {
+    if (std::isnan(x)) {
+      EXPECT_TRUE(std::isnan(ikmath::fmod2Pi(x)) && std::isnan(ikmath::wrap(x)));
+      continue;
+    }
+    ASSERT_EQ(bits(ikmath::fmod2Pi(x)), bits(std::fmod(x, 2 * kPi))) << x;
+    if (std::isfinite(x)) ASSERT_EQ(bits(ikmath::wrap(x)), bits(wrapAngle(x))) << x;
   }
 }
 
