@@ -598,6 +598,7 @@ struct CollisionWorld::Impl {
   std::map<const TriangleMesh*, std::pair<MeshPtr, const Part*>> meshCache;  ///< mesh -> its prototype
   std::vector<Group> groups;
   std::vector<int> near;              ///< environment triangles near a group (vsEnvironment's scratch)
+  std::vector<int> nearAll;           ///< environment triangles near several groups (groupsVsEnvironment's)
   std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
   std::size_t ignoredStride = 0;
 
@@ -785,6 +786,57 @@ struct CollisionWorld::Impl {
     return false;
   }
 
+  /// Any of the groups against the environment. Several groups near each other (an arm, a whole body) share one
+  /// walk of the BVH for their common box: most often it meets no triangle at all, or a few that each group's
+  /// parts are tested against directly; only a crowded box leaves each group to walk on its own.
+  bool groupsVsEnvironment(const std::vector<GroupId>& gs) {
+    if (envDirty) finalize();
+    if (env->empty()) return false;
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    int n = 0;
+    for (GroupId id : gs) {
+      Group& g = groups[id];
+      if (!g.enabled || g.parts.empty()) continue;
+      Vec3 blo, bhi;
+      g.bounds(blo, bhi);
+      lo = lo.cwiseMin(blo);
+      hi = hi.cwiseMax(bhi);
+      ++n;
+    }
+    if (n == 0 || !overlaps(lo, hi, env->lo, env->hi)) return false;
+    if (n > 1) {
+      nearAll.clear();
+      const bool crowded = env->walk(lo, hi, [&](int i) {
+        nearAll.push_back(i);
+        return nearAll.size() > magic::kGroupCandidates;
+      });
+      if (!crowded) {
+        const Vec3 s = Vec3::Constant(magic::kAabbSlack);
+        for (GroupId id : gs) {
+          Group& g = groups[id];
+          if (!g.enabled || g.parts.empty()) continue;
+          Vec3 blo, bhi;
+          g.bounds(blo, bhi);
+          bool placed = false;
+          for (int i : nearAll) {
+            const Tri& t = env->tris[i];
+            const Vec3 tlo = t.v[0].cwiseMin(t.v[1]).cwiseMin(t.v[2]) - s;
+            const Vec3 thi = t.v[0].cwiseMax(t.v[1]).cwiseMax(t.v[2]) + s;
+            if (!overlaps(blo, bhi, tlo, thi)) continue;
+            if (!placed) g.update();
+            placed = true;
+            for (const Placed& q : g.placed)
+              if (overlaps(q.lo, q.hi, tlo, thi) && placedVsTriangle(q, t)) return true;
+          }
+        }
+        return false;
+      }
+    }
+    for (GroupId id : gs)
+      if (vsEnvironment(groups[id])) return true;
+    return false;
+  }
+
   bool vsGroup(GroupId ia, GroupId ib) {
     if (ia == ib || isIgnored(ia, ib)) return false;
     Group &a = groups[ia], &b = groups[ib];
@@ -918,9 +970,7 @@ bool CollisionWorld::anyCollision(const std::vector<GroupId>& groups, const std:
   ++checks_;
   for (GroupId g : groups) impl_->group(g);
   for (GroupId o : others) impl_->group(o);
-  if (withEnvironment)
-    for (GroupId g : groups)
-      if (impl_->vsEnvironment(impl_->groups[g])) return true;
+  if (withEnvironment && impl_->groupsVsEnvironment(groups)) return true;
   for (GroupId g : groups)
     for (GroupId o : others)
       if (impl_->vsGroup(g, o)) return true;

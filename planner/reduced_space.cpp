@@ -95,18 +95,14 @@ bool ReducedSpace::collisionFree(const VecX& q) {
 bool ReducedSpace::collisionFreeUntimed(const VecX& q) {
   CollisionWorld& w = *world_;
   w.setPose(kSceneObjectGroup, sys_.objectPose(q));
-  if (bounds_.empty()) {
-    for (int c = 0; c < sys_.numCharacters(); ++c) bounds_.push_back(sceneCharacterGroup(c));
-    objectOnly_ = {kSceneObjectGroup};
+  if (bodies_.empty()) {
+    bodies_.push_back(kSceneObjectGroup);  // first: the body most likely to hit something in the air
+    for (int c = 0; c < sys_.numCharacters(); ++c) bodies_.push_back(sceneCharacterGroup(c));
   }
   for (int c = 0; c < sys_.numCharacters(); ++c) w.setPose(sceneCharacterGroup(c), basePose(sys_.base(q, c)));
-  // The object first: it is the body most likely to hit something in the air.
-  if (w.collidesWithEnvironment(kSceneObjectGroup)) return false;
-  for (GroupId b : bounds_)
-    if (w.collidesWithEnvironment(b)) return false;
-  // The bounds among themselves and with the object (each against the environment is done above).
-  if (!bounds_.empty() && w.anyCollision(bounds_, objectOnly_, true, false)) return false;
-  return true;
+  // One query: the object and every locomotion bound against the environment (one walk of its BVH for the
+  // group's common box), then among themselves.
+  return !w.anyCollision(bodies_, {}, true, true);
 }
 
 bool ReducedSpace::passesFilter(const VecX& q) {

@@ -149,7 +149,7 @@ private:
   std::vector<MotionSlot> motionCache_;
   std::uint64_t cacheRevision_ = 0;
   bool hasMixedCarriers_ = false;  // mannequins and other characters together (middleHolds pays off)
-  std::vector<GroupId> bounds_, objectOnly_;  ///< the locomotion bounds' groups, and the object's (no allocation per query)
+  std::vector<GroupId> bodies_;  ///< the object's group, then the locomotion bounds' (no allocation per query)
 };
 
 }  // namespace porter::planner

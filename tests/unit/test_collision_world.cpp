@@ -418,6 +418,35 @@ TEST(CollisionWorld, SharedEnvironmentAnswersAsItsOwn) {
   EXPECT_TRUE(lender.collidesWithEnvironment(l));
 }
 
+TEST(CollisionWorld, GroupsAgainstTheEnvironmentTogetherAnswerAsEachAlone) {
+  // anyCollision walks the BVH once for several groups' common box: a cluster of small bodies (an arm) finds few
+  // triangles there, a spread one (a body on a fine floor) too many and falls back to one walk per group.
+  CollisionWorld w;
+  w.addStatic(floorGrid(60), makePose(Vec3(0, 0, -0.01)));
+  w.addStatic(uShape(), makePose(Vec3(0.5, 0.3, 0)));
+  Rng rng(11);
+  std::vector<GroupId> all;
+  for (int i = 0; i < 6; ++i) all.push_back(w.addGroup({randomPrimitive(rng)}));
+  all.push_back(w.addGroup({makeBox(Vec3::Constant(0.05), makePose(Vec3(0.2, 0, 0))), makeSphere(0.04)}));
+  int hits = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double spread = i % 2 ? 0.25 : 1.5;  // clustered, or spread over many floor triangles
+    const Vec3 centre(rng.uniform(-1, 1.5), rng.uniform(-1, 1), rng.uniform(0, 0.7));
+    for (GroupId g : all) {
+      Pose p = randomPose(rng, spread);
+      p.translation() += centre;
+      w.setPose(g, p);
+      w.setEnabled(g, rng.uniform() > 0.15);
+    }
+    bool each = false;
+    for (GroupId g : all) each = w.collidesWithEnvironment(g) || each;
+    ASSERT_EQ(w.anyCollision(all, {}, false, true), each) << "sample " << i;
+    hits += each;
+  }
+  EXPECT_GT(hits, 40);
+  EXPECT_LT(hits, 360);
+}
+
 TEST(CollisionWorld, ManyPartGroupAnswersAsItsPartsDo) {
   // A group of many parts (a piano of boxes) is placed lazily: only when its box meets something, and against
   // a smaller group only the parts near it. The answers must be those of its parts asked one by one.
