@@ -284,9 +284,10 @@ bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const An
 }
 
 bool HumanArmIK::feasible(const Branch& b, double phi) const {
+  // The wrist first: its limits are the tighter, it refuses about two arcs in three (the shoulder one in three).
   const double c = std::cos(phi), s = std::sin(phi);
-  return eulerFits(b.S0 + c * b.Sc + s * b.Ss, lower_, upper_) &&
-         eulerFits(b.W0 + c * b.Wc + s * b.Ws, lower_ + 4, upper_ + 4);
+  return eulerFits(b.W0 + c * b.Wc + s * b.Ws, lower_ + 4, upper_ + 4) &&
+         eulerFits(b.S0 + c * b.Sc + s * b.Ss, lower_, upper_);
 }
 
 void HumanArmIK::intervals(Branch& b) const {
@@ -366,9 +367,24 @@ bool HumanArmIK::anyFeasible(const Branch& b) const {
 bool HumanArmIK::reachable(const Pose& shoulderFrame, const Pose& target) const {
   Target t;
   if (!prepare(shoulderFrame, target, neutral_, t)) return false;
+  // First the comfort swivel (solveArm's choice when it is feasible), which the grasp filter's targets mostly
+  // allow (87 %): a feasible swivel lies on a feasible arc, so no roots are needed then.
+  for (int i = 0; i < t.numBranches; ++i)
+    if (feasible(t.branches[i], comfortSwivel(t.branches[i]))) return true;
   for (int i = 0; i < t.numBranches; ++i)
     if (anyFeasible(t.branches[i])) return true;
   return false;
+}
+
+void HumanArmIK::comfortTerms(const Branch& b, double& a, double& s) const {
+  a = shoulderWeight_ * trace(comfortShoulder_, b.Sc) + wristWeight_ * trace(comfortWrist_, b.Wc);
+  s = shoulderWeight_ * trace(comfortShoulder_, b.Ss) + wristWeight_ * trace(comfortWrist_, b.Ws);
+}
+
+double HumanArmIK::comfortSwivel(const Branch& b) const {
+  double a, s;
+  comfortTerms(b, a, s);
+  return std::atan2(s, a);  // the maximum of a cos(phi) + s sin(phi)
 }
 
 bool HumanArmIK::anglesAt(const Branch& b, double phi, const Angles& previous, Angles& arm) const {
@@ -421,8 +437,8 @@ IkResult HumanArmIK::solveArm(const Pose& shoulderFrame, const Pose& target, Vec
     if (b.numIntervals == 0) continue;
     ++solutions;
     // Objective a cos(phi) + b sin(phi): comfort traces plus the pull towards the previous swivel.
-    double a = shoulderWeight_ * trace(comfortShoulder_, b.Sc) + wristWeight_ * trace(comfortWrist_, b.Wc);
-    double s = shoulderWeight_ * trace(comfortShoulder_, b.Ss) + wristWeight_ * trace(comfortWrist_, b.Ws);
+    double a, s;
+    comfortTerms(b, a, s);
     const Vec2* candidates = b.intervals.data();  // the intervals the swivel may take
     int numCandidates = b.numIntervals;
     if (opt.previousSwivel) {

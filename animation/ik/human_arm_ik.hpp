@@ -88,6 +88,9 @@ private:
   void intervals(Branch& b) const;
   bool anyFeasible(const Branch& b) const;
   bool feasible(const Branch& b, double phi) const;
+  /// Comfort objective a cos(phi) + s sin(phi) of a branch (the constructor's comfort posture), and its maximum.
+  void comfortTerms(const Branch& b, double& a, double& s) const;
+  double comfortSwivel(const Branch& b) const;
   bool anglesAt(const Branch& b, double phi, const Angles& previous, Angles& arm) const;
   Mat3 localFrame(const Mat3& bend) const;  // bend: the elbow's rotation
   Vec3 swivelZero(const Vec3& n) const;

@@ -176,27 +176,39 @@ TEST(HumanArmIK, EveryAnswerIsRightOrRefused) {
 }
 
 TEST(HumanArmIK, ReachableAgreesWithSolve) {
-  // The planner's cheap test (stops at the first feasible swivel arc) says yes exactly when the full solve
-  // succeeds, on targets of which many break a limit or are out of reach.
+  // The planner's cheap test (the comfort swivel first, then the arcs between limit roots until one is
+  // feasible) says yes exactly when the full solve succeeds and when swivelIntervals (every arc classified)
+  // finds an interval. Targets: arbitrary ones in and beyond the reach shell, of which many break a limit or
+  // are out of reach, and poses of random arms moved off by up to 0.6 rad and 5 cm (many just beyond a limit).
   const Character& c = mannequin();
   const Model& m = c.model;
   for (const Arm& arm : c.arms) {
     const HumanArmIK ik(m, arm);
-    const Pose sf = ik.shoulderFrame(m, c.rest, Pose::Identity());
+    const Pose rest = ik.shoulderFrame(m, c.rest, Pose::Identity());
     Rng rng(arm.name == "left" ? 41 : 42);
     int yes = 0, no = 0;
-    for (int i = 0; i < 5000; ++i) {
-      Pose target = Pose::Identity();
-      target.linear() = rng.uniformRotation().toRotationMatrix();
-      const Vec3 dir(rng.normal(), rng.normal(), rng.normal());
-      target.translation() = sf * (rng.uniform(0.5 * ik.minWristDistance(), 1.1 * ik.maxWristDistance()) * dir.normalized());
+    for (int i = 0; i < 20000; ++i) {
+      Pose sf = rest, target = Pose::Identity();
+      if (i % 2 == 0) {
+        target.linear() = rng.uniformRotation().toRotationMatrix();
+        const Vec3 dir(rng.normal(), rng.normal(), rng.normal());
+        target.translation() = sf * (rng.uniform(0.5 * ik.minWristDistance(), 1.1 * ik.maxWristDistance()) * dir.normalized());
+      } else {
+        const VecX q = randomBody(m, rng);
+        sf = ik.shoulderFrame(m, q, Pose::Identity());
+        target = effectorPose(m, arm.effector, q, Pose::Identity());
+        const Vec3 axis = Vec3(rng.normal(), rng.normal(), rng.normal()).normalized();
+        target.linear() = Eigen::AngleAxisd(rng.uniform(0, 0.6), axis).toRotationMatrix() * target.linear();
+        target.translation() += 0.05 * rng.uniform(0, 1) * Vec3(rng.normal(), rng.normal(), rng.normal()).normalized();
+      }
       VecX armAngles;
       const bool solved = ik.solveArm(sf, target, armAngles).ok();
       ASSERT_EQ(ik.reachable(sf, target), solved) << arm.name << " target " << i;
+      ASSERT_EQ(!ik.swivelIntervals(sf, target).empty(), solved) << arm.name << " target " << i;
       (solved ? yes : no) += 1;
     }
-    EXPECT_GT(yes, 200) << arm.name;
-    EXPECT_GT(no, 500) << arm.name;
+    EXPECT_GT(yes, 4000) << arm.name;
+    EXPECT_GT(no, 4000) << arm.name;
   }
 }
 
