@@ -9,6 +9,7 @@ add_library(porter_core
   primitives.cpp
   mesh_loader.cpp
   collision_world.cpp
+  occupancy_grid.cpp
   joint.cpp
   model.cpp
   kinematics.cpp

@@ -19,6 +19,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "core/occupancy_grid.hpp"
 
 // Two paths, both on Bullet data structures:
 // - Boolean queries (the planner's hot path) walk Bullet's quantized BVH themselves so they can stop at the first
@@ -265,6 +266,22 @@ struct TriSoup {
   std::unique_ptr<btTriangleIndexVertexArray> arrays;
   std::unique_ptr<btBvhTriangleMeshShape> bvh;
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  OccupancyGrid occupied;  ///< the environment's: cells its triangles' boxes meet (empty for other soups)
+
+  void buildOccupancy() {
+    if (tris.empty()) return;
+    const Vec3 s = Vec3::Constant(magic::kAabbSlack);
+    occupied = OccupancyGrid(lo - s, hi + s);
+    for (const Tri& t : tris)
+      occupied.mark(t.v[0].cwiseMin(t.v[1]).cwiseMin(t.v[2]) - s, t.v[0].cwiseMax(t.v[1]).cwiseMax(t.v[2]) + s);
+    occupied.seal();
+  }
+
+  /// True when no triangle's box meets [qlo, qhi] grown by the slack: no walk can find one there.
+  bool clearOf(const Vec3& qlo, const Vec3& qhi) const {
+    const Vec3 s = Vec3::Constant(magic::kAabbSlack);
+    return !overlaps(qlo, qhi, lo, hi) || occupied.free(qlo - s, qhi + s);
+  }
 
   explicit TriSoup(const TriangleMesh& m) {
     coords.reserve(m.vertices.size() * 3);
@@ -611,7 +628,9 @@ struct CollisionWorld::Impl {
   void finalize() {
     if (!envDirty) return;
     envDirty = false;
-    env = std::make_shared<const TriSoup>(staticMesh);
+    auto soup = std::make_shared<TriSoup>(staticMesh);
+    soup->buildOccupancy();
+    env = std::move(soup);
     makeEnvObject();
   }
 
@@ -756,7 +775,7 @@ struct CollisionWorld::Impl {
     if (!g.enabled || env->empty() || g.parts.empty()) return false;
     Vec3 blo, bhi;
     g.bounds(blo, bhi);
-    if (!overlaps(blo, bhi, env->lo, env->hi)) return false;
+    if (env->clearOf(blo, bhi)) return false;
     if (g.parts.size() > 1) {
       // Many parts (a piano of a hundred boxes): one walk for the whole group's box first; usually it finds no
       // triangle at all (then no part is placed), or a few that each part then meets only where their boxes
@@ -803,7 +822,7 @@ struct CollisionWorld::Impl {
       hi = hi.cwiseMax(bhi);
       ++n;
     }
-    if (n == 0 || !overlaps(lo, hi, env->lo, env->hi)) return false;
+    if (n == 0 || env->clearOf(lo, hi)) return false;
     if (n > 1) {
       nearAll.clear();
       const bool crowded = env->walk(lo, hi, [&](int i) {

@@ -9,6 +9,7 @@ add_executable(porter_unit_core
   test_primitives.cpp
   test_mesh_loader.cpp
   test_collision_world.cpp
+  test_occupancy_grid.cpp
   test_ompl_problem.cpp
   test_urdf.cpp
 )
