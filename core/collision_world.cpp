@@ -616,6 +616,7 @@ struct CollisionWorld::Impl {
   std::vector<Group> groups;
   std::vector<int> near;              ///< environment triangles near a group (vsEnvironment's scratch)
   std::vector<int> nearAll;           ///< environment triangles near several groups (groupsVsEnvironment's)
+  std::vector<GroupId> nearGroups;    ///< those groups (groupsVsEnvironment's scratch)
   std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
   std::size_t ignoredStride = 0;
 
@@ -811,19 +812,21 @@ struct CollisionWorld::Impl {
   bool groupsVsEnvironment(const std::vector<GroupId>& gs) {
     if (envDirty) finalize();
     if (env->empty()) return false;
+    // Only the groups whose own box meets an occupied cell; alone, one walks the BVH by itself.
+    nearGroups.clear();
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-    int n = 0;
     for (GroupId id : gs) {
       Group& g = groups[id];
       if (!g.enabled || g.parts.empty()) continue;
       Vec3 blo, bhi;
       g.bounds(blo, bhi);
+      if (env->clearOf(blo, bhi)) continue;
+      nearGroups.push_back(id);
       lo = lo.cwiseMin(blo);
       hi = hi.cwiseMax(bhi);
-      ++n;
     }
-    if (n == 0 || env->clearOf(lo, hi)) return false;
-    if (n > 1) {
+    if (nearGroups.empty()) return false;
+    if (nearGroups.size() > 1) {
       nearAll.clear();
       const bool crowded = env->walk(lo, hi, [&](int i) {
         nearAll.push_back(i);
@@ -831,9 +834,8 @@ struct CollisionWorld::Impl {
       });
       if (!crowded) {
         const Vec3 s = Vec3::Constant(magic::kAabbSlack);
-        for (GroupId id : gs) {
+        for (GroupId id : nearGroups) {
           Group& g = groups[id];
-          if (!g.enabled || g.parts.empty()) continue;
           Vec3 blo, bhi;
           g.bounds(blo, bhi);
           bool placed = false;
@@ -851,7 +853,7 @@ struct CollisionWorld::Impl {
         return false;
       }
     }
-    for (GroupId id : gs)
+    for (GroupId id : nearGroups)
       if (vsEnvironment(groups[id])) return true;
     return false;
   }
