@@ -19,6 +19,7 @@ constexpr double kVerifyTol = 1e-7;      // m and rad: the closing FK check that
 constexpr double kRootMerge = 1e-13;     // rad: limit roots closer than this are one
 
 using ikmath::angleWithin;
+using ikmath::compose;
 using ikmath::eulerZyx;
 using ikmath::solveTrig;
 using ikmath::wrap;
@@ -237,13 +238,14 @@ Vec3 HumanArmIK::swivelZero(const Vec3& n) const {
 Pose HumanArmIK::shoulderFrame(const Model& model, const VecX& q, const Pose& baseForFK) const {
   if (q.size() != model.nq()) throw Error("HumanArmIK: configuration size " + std::to_string(q.size()) +
                                           ", model nq " + std::to_string(model.nq()));
-  // Same products, in the same order, as forwardKinematics, so the solution closes with core's FK.
+  // Same products (compose has Eigen's bits), in the same order, as forwardKinematics, so the solution closes
+  // with core's FK.
   Pose pose = baseForFK;
   for (int k : above_) {
     const Joint& j = model.joint(k);
-    pose = pose * j.placement * j.motion(q.segment(j.idxQ, j.nq));
+    pose = compose(compose(pose, j.placement), j.motion(q.segment(j.idxQ, j.nq)));
   }
-  return pose * shoulder_.placement;
+  return compose(pose, shoulder_.placement);
 }
 
 bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const Angles& arm, Target& t) const {
@@ -251,7 +253,7 @@ bool HumanArmIK::prepare(const Pose& shoulderFrame, const Pose& target, const An
   t.target = target;
   t.previous = arm;
   const Pose toShoulder = shoulderFrame.inverse();
-  const Vec3 c = toShoulder * (target * gripInv_).translation();  // the wrist centre
+  const Vec3 c = toShoulder * compose(target, gripInv_).translation();  // the wrist centre
   t.hand = toShoulder.linear() * target.linear() * gripInv_.linear();
   const double d = c.norm();
   t.numBranches = 0;
@@ -400,8 +402,9 @@ bool HumanArmIK::anglesAt(const Branch& b, double phi, const Angles& previous, A
 IkResult HumanArmIK::finish(const Target& t, double phi, const Angles& sol, VecX& arm) const {
   IkResult res;
   // Closing check with the joints' own motions: a degenerate input must fail, not return a wrong pose.
-  const Pose hand = t.shoulderFrame * shoulder_.motion(sol.segment(0, 3)) * elbow_.placement *
-                    elbow_.motion(sol.segment(3, 1)) * wrist_.placement * wrist_.motion(sol.segment(4, 3)) * grip_;
+  Pose hand = compose(t.shoulderFrame, shoulder_.motion(sol.segment(0, 3)));
+  for (const Pose& p : {elbow_.placement, elbow_.motion(sol.segment(3, 1)), wrist_.placement, wrist_.motion(sol.segment(4, 3)), grip_})
+    hand = compose(hand, p);
   const double ep = (hand.translation() - t.target.translation()).norm();
   const double er = logSO3(hand.linear().transpose() * t.target.linear()).norm();
   if (!(ep < kVerifyTol && er < kVerifyTol)) {

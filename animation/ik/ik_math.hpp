@@ -25,6 +25,25 @@ inline double wrap(double a) {
   return a - kPi;
 }
 
+/// a * b for rigid poses with Eigen 3.4's bits (SSE2: rows 0-1 of each column one packet summed in order, row
+/// 2 scalar summed as x0 + (x1 + x2)) at half its instructions: Eigen's Isometry product goes through 4x4
+/// blocks, not inlined. The arm solvers chain a dozen per call (test: InlineComposeIsEigensProductBitForBit).
+inline Pose compose(const Pose& a, const Pose& b) {
+  const auto& A = a.matrix();
+  const auto& B = b.matrix();
+  Pose r;
+  auto& m = r.matrix();
+  for (int j = 0; j < 4; ++j) {
+    const double b0 = B(0, j), b1 = B(1, j), b2 = B(2, j);
+    m(0, j) = (A(0, 0) * b0 + A(0, 1) * b1) + A(0, 2) * b2;
+    m(1, j) = (A(1, 0) * b0 + A(1, 1) * b1) + A(1, 2) * b2;
+    m(2, j) = A(2, 0) * b0 + (A(2, 1) * b1 + A(2, 2) * b2);
+    m(3, j) = 0;
+  }
+  m(0, 3) += A(0, 3), m(1, 3) += A(1, 3), m(2, 3) += A(2, 3), m(3, 3) = 1;
+  return r;
+}
+
 /// Roots x in [-pi, pi) of a cos x + b sin x = c. Returns how many (0, 1 or 2); a double root counts once.
 /// `slack` lets |c| exceed hypot(a, b) by that relative amount (rounding at full stretch) and clamps.
 inline int solveTrig(double a, double b, double c, std::array<double, 2>& x, double slack = 1e-12) {

@@ -404,6 +404,20 @@ TEST(HumanArmIK, InlineWrapIsCoresWrapBitForBit) {
   }
 }
 
+TEST(HumanArmIK, InlineComposeIsEigensProductBitForBit) {
+  // ikmath::compose stands for Eigen's Pose * Pose in the IK (and its shoulder frame for core's FK): same bits.
+  Rng rng(62);
+  for (int i = 0; i < 100000; ++i) {
+    Pose a = Pose::Identity(), b = Pose::Identity();
+    a.linear() = rng.uniformRotation().toRotationMatrix();
+    b.linear() = rng.uniformRotation().toRotationMatrix();
+    a.translation() = Vec3(rng.normal(), rng.normal(), rng.normal());
+    b.translation() = Vec3(rng.normal(), rng.normal(), rng.normal());
+    const Pose got = ikmath::compose(a, b), want = a * b;
+    ASSERT_EQ(std::memcmp(got.matrix().data(), want.matrix().data(), 16 * sizeof(double)), 0) << i;
+  }
+}
+
 TEST(HumanArmIK, RefusesAChainThatIsNotAHumanArm) {
   const Character robot = loadCharacter(std::string(PORTER_DATA_DIR) + "/characters/mobile_manipulator.json");
   EXPECT_THROW(HumanArmIK(robot.model, robot.arms[0]), Error);
