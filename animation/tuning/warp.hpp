@@ -12,7 +12,7 @@ namespace porter::animation::tuning {
 
 namespace magic {
 constexpr int kAlphaSteps = 16;      ///< coarse scan of alpha in [0, 1] before bisection
-constexpr int kAlphaBisections = 4;  ///< refinement of the first collision-free alpha: 1/256
+constexpr int kAlphaBisections = 3;  ///< refinement of the first collision-free alpha: 1/128
 constexpr double kAlphaMargin = 1.0 / 32;  ///< pushed past the contact when that stays free (clearance)
 constexpr int kWarpPasses = 8;       ///< rounds of "check the spread profile, raise where it collides"
 constexpr int kHardFramesKept = 4;   ///< failure frames a warp examines first
