@@ -13,21 +13,11 @@ OccupancyGrid::OccupancyGrid(const Vec3& lo, const Vec3& hi) : origin_(lo) {
     return std::ceil(size.x() / c + 1e-9) * std::ceil(size.y() / c + 1e-9) * std::ceil(size.z() / c + 1e-9);
   };
   while (count(cell_) > kMaxCells) cell_ *= 1.25;
+  inverse_ = 1 / cell_;
   nx_ = std::max(1, int(std::ceil(size.x() / cell_ + 1e-9)));
   ny_ = std::max(1, int(std::ceil(size.y() / cell_ + 1e-9)));
   nz_ = std::max(1, int(std::ceil(size.z() / cell_ + 1e-9)));
   table_.assign(std::size_t(nx_ + 1) * (ny_ + 1) * (nz_ + 1), 0);
-}
-
-bool OccupancyGrid::range(const Vec3& lo, const Vec3& hi, int i0[3], int i1[3]) const {
-  const int n[3] = {nx_, ny_, nz_};
-  for (int a = 0; a < 3; ++a) {
-    const double l = (lo[a] - origin_[a]) / cell_, h = (hi[a] - origin_[a]) / cell_;
-    if (!(h >= 0) || !(l < n[a])) return false;  // NaN boxes miss too
-    i0[a] = std::max(0, int(std::floor(l)));
-    i1[a] = std::min(n[a] - 1, int(std::floor(h)));
-  }
-  return true;
 }
 
 void OccupancyGrid::mark(const Vec3& lo, const Vec3& hi) {

@@ -31,12 +31,22 @@ public:
   long cells() const { return long(nx_) * ny_ * nz_; }
 
 private:
-  // Cell range [i0, i1] on each axis of the box, clamped; false when the box misses the grid.
-  bool range(const Vec3& lo, const Vec3& hi, int i0[3], int i1[3]) const;
+  // Cell range [i0, i1] on each axis of the box, clamped; false when the box misses the grid (asked for every
+  // body of every collision query: inline, and a product by the inverse cell edge, not a division).
+  bool range(const Vec3& lo, const Vec3& hi, int i0[3], int i1[3]) const {
+    const int n[3] = {nx_, ny_, nz_};
+    for (int a = 0; a < 3; ++a) {
+      const double l = (lo[a] - origin_[a]) * inverse_, h = (hi[a] - origin_[a]) * inverse_;
+      if (!(h >= 0) || !(l < n[a])) return false;  // NaN boxes miss too
+      i0[a] = l > 0 ? int(l) : 0;  // truncation is floor for l > 0
+      i1[a] = h < n[a] - 1 ? int(h) : n[a] - 1;
+    }
+    return true;
+  }
   std::size_t at(int x, int y, int z) const { return (std::size_t(z) * (ny_ + 1) + y) * (nx_ + 1) + x; }
 
   Vec3 origin_ = Vec3::Zero();
-  double cell_ = 1;
+  double cell_ = 1, inverse_ = 1;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<std::uint32_t> table_;  // (nx+1)(ny+1)(nz+1): marks, then prefix sums shifted by one cell
   bool sealed_ = false;
