@@ -617,6 +617,7 @@ struct CollisionWorld::Impl {
   std::vector<int> near;              ///< environment triangles near a group (vsEnvironment's scratch)
   std::vector<int> nearAll;           ///< environment triangles near several groups (groupsVsEnvironment's)
   std::vector<GroupId> nearGroups;    ///< those groups (groupsVsEnvironment's scratch)
+  std::vector<AabbPair> groupBounds, otherBounds;  ///< anyCollision's scratch
   std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
   std::size_t ignoredStride = 0;
 
@@ -992,13 +993,26 @@ bool CollisionWorld::anyCollision(const std::vector<GroupId>& groups, const std:
   for (GroupId g : groups) impl_->group(g);
   for (GroupId o : others) impl_->group(o);
   if (withEnvironment && impl_->groupsVsEnvironment(groups)) return true;
-  for (GroupId g : groups)
-    for (GroupId o : others)
-      if (impl_->vsGroup(g, o)) return true;
+  // Each group's bounds once, not once per pair (loose ones stay valid: placing a group only tightens them).
+  Impl& m = *impl_;
+  const auto boundsOf = [&](const std::vector<GroupId>& ids, std::vector<AabbPair>& out) {
+    out.resize(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) m.groups[ids[i]].bounds(out[i].first, out[i].second);
+  };
+  boundsOf(groups, m.groupBounds);
+  boundsOf(others, m.otherBounds);
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    for (std::size_t j = 0; j < others.size(); ++j)
+      if (overlaps(m.groupBounds[i].first, m.groupBounds[i].second, m.otherBounds[j].first, m.otherBounds[j].second) &&
+          m.vsGroup(groups[i], others[j]))
+        return true;
   if (selfToo) {
     for (std::size_t i = 0; i < groups.size(); ++i)
       for (std::size_t j = i + 1; j < groups.size(); ++j)
-        if (impl_->vsGroup(groups[i], groups[j])) return true;
+        if (overlaps(m.groupBounds[i].first, m.groupBounds[i].second, m.groupBounds[j].first,
+                     m.groupBounds[j].second) &&
+            m.vsGroup(groups[i], groups[j]))
+          return true;
   }
   return false;
 }
