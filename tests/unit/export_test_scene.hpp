@@ -32,9 +32,9 @@ inline Scene exportTestScene() {
   }
   s.object.mesh = om;
 
-  CharacterInstance man{"alice", "mannequin", 0, std::make_shared<const Character>(loadBuiltinCharacter("mannequin"))};
+  CharacterInstance man{"alice", "mannequin", 0, std::make_shared<const Character>(loadBuiltinCharacter("mannequin")), ""};
   CharacterInstance robot{"r2", "mobile_manipulator", 0,
-                          std::make_shared<const Character>(loadBuiltinCharacter("mobile_manipulator"))};
+                          std::make_shared<const Character>(loadBuiltinCharacter("mobile_manipulator")), ""};
   s.characters = {man, robot};
   return s;
 }

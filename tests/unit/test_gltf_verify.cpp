@@ -211,7 +211,7 @@ Posed mannequinScene() {
   Posed p;
   p.scene.name = "people";
   auto ch = std::make_shared<const Character>(loadBuiltinCharacter("mannequin"));
-  p.scene.characters.push_back({"alice", "mannequin", 0, ch});
+  p.scene.characters.push_back({"alice", "mannequin", 0, ch, ""});
   Data d(ch->model);
   forwardKinematics(ch->model, d, ch->rest);
   p.bodies = d.bodyPoses;
@@ -253,7 +253,7 @@ TEST(GltfVerify, BodyInTheEnvironmentIsNamedAndOneCharactersBodiesAreNotPaired) 
 
 TEST(GltfVerify, BodiesOfDifferentCharactersArePaired) {
   Posed p = mannequinScene();
-  p.scene.characters.push_back({"bob", "mannequin", 0, p.scene.characters.front().character});
+  p.scene.characters.push_back({"bob", "mannequin", 0, p.scene.characters.front().character, ""});
   Animation a = restAnimation(p.scene, {makePose(Vec3(5, 5, 1)), makePose(Vec3(5, 5, 1))});
   a.characters[1][1][0] += 2;  // bob steps 2 m away at frame 1 (the root's x)
   const VerifyReport r = verify(p.scene, a);

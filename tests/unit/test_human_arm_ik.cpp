@@ -400,7 +400,9 @@ TEST(HumanArmIK, InlineWrapIsCoresWrapBitForBit) {
       continue;
     }
     ASSERT_EQ(bits(ikmath::fmod2Pi(x)), bits(std::fmod(x, 2 * kPi))) << x;
-    if (std::isfinite(x)) ASSERT_EQ(bits(ikmath::wrap(x)), bits(wrapAngle(x))) << x;
+    if (std::isfinite(x)) {
+      ASSERT_EQ(bits(ikmath::wrap(x)), bits(wrapAngle(x))) << x;
+    }
   }
 }
 

@@ -20,7 +20,7 @@ Vec3 randomIn(Rng& rng, const Vec3& lo, const Vec3& hi) {
 }  // namespace
 
 TEST(OccupancyGrid, FreeOnlyWhereNoMarkedBoxIs) {
-  for (const Vec3 extent : {Vec3(6, 5, 3), Vec3(80, 40, 12), Vec3(20, 20, 0.02)}) {
+  for (const Vec3& extent : {Vec3(6, 5, 3), Vec3(80, 40, 12), Vec3(20, 20, 0.02)}) {
     Rng rng(5);
     const Vec3 lo = Vec3(-1, 2, 0), hi = lo + extent;
     OccupancyGrid grid(lo, hi);
@@ -38,7 +38,9 @@ TEST(OccupancyGrid, FreeOnlyWhereNoMarkedBoxIs) {
       bool meets = false;
       for (const auto& [mlo, mhi] : marked) meets = meets || overlap(a, b, mlo, mhi);
       const bool f = grid.free(a, b);
-      if (meets) ASSERT_FALSE(f) << "query " << i << " meets a marked box";
+      if (meets) {
+        ASSERT_FALSE(f) << "query " << i << " meets a marked box";
+      }
       free += f;
       nearMiss += !meets && !f;  // the cells' price: near a mark without meeting it
     }

@@ -39,13 +39,13 @@ Scene trayScene(bool withRobot) {
   r.translation() = Vec3(0, -0.2, 0);
   s.object.grasps.push_back({"walker", "left", l});
   s.object.grasps.push_back({"walker", "right", r});
-  s.characters.push_back({"walker", "mannequin", 0, nullptr});
+  s.characters.push_back({"walker", "mannequin", 0, nullptr, ""});
   s.start.object.position = Vec3(-1.55, 0, 1.15);
   s.start.bases.push_back(Vec3(-2.0, 0, 0));
   s.goal.object.position = Vec3(2.45, 0.3, 1.15);
   s.goal.bases.push_back(Vec3(2.0, 0.3, 0));
   if (withRobot) {
-    s.characters.push_back({"bot", "mobile_manipulator", 0, nullptr});
+    s.characters.push_back({"bot", "mobile_manipulator", 0, nullptr, ""});
     Pose g = Pose::Identity();
     g.translation() = Vec3(0.2, 0, 0.03);
     s.object.grasps.push_back({"bot", "arm", g});

@@ -23,7 +23,7 @@ Scene barScene() {
   s.environment = {floor, bar};
   s.object.name = "tray";
   s.object.shapes.push_back(Primitive::box(Vec3(0.15, 0.15, 0.02)));
-  s.characters.push_back({"walker", "mannequin", 0, nullptr});
+  s.characters.push_back({"walker", "mannequin", 0, nullptr, ""});
   s.start.bases.push_back(Vec3::Zero());
   s.goal.bases.push_back(Vec3::Zero());
   s.start.object.position = s.goal.object.position = Vec3(0.5, 0, 1.0);

@@ -60,7 +60,7 @@ Scene everything() {
                  Primitive::extrusion({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0.5, 0.4), Vec2(0, 1)}, 0.1, makePose(Vec3(7, 0, 0))),
                  Primitive::box(Vec3(0.01, 0.01, 0.01)).repeated(3, 2, 4, Vec3(0.05, 0.1, 0.2))};
   s.environment.push_back(item);
-  s.characters.push_back({"tall", "mannequin", 1.9, nullptr});
+  s.characters.push_back({"tall", "mannequin", 1.9, nullptr, ""});
   s.start.bases.push_back(Vec3(-3, 1, 0.5));
   s.goal.bases.push_back(Vec3(-2, 1, -0.5));
   s.object.grasps.push_back({"tall", "left", makePose(Vec3(0.1, 0.2, 0.0), 0, 0, 1)});

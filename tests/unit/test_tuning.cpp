@@ -34,7 +34,7 @@ Scene carryScene(const std::vector<EnvironmentItem>& obstacles) {
   s.object.shapes.push_back(Primitive::box(Vec3(0.21, 0.18, 0.09)));
   s.object.grasps.push_back({"walker", "left", makePose(Vec3(-0.1, 0.24, -0.02), -kPi / 2, 0, 0)});
   s.object.grasps.push_back({"walker", "right", makePose(Vec3(-0.1, -0.24, -0.02), kPi / 2, 0, 0)});
-  s.characters.push_back({"walker", "mannequin", 1.75, nullptr});
+  s.characters.push_back({"walker", "mannequin", 1.75, nullptr, ""});
   s.start.bases.push_back(Vec3::Zero());
   s.goal.bases.push_back(Vec3::Zero());
   s.start.object.position = s.goal.object.position = kObjectFromBase;
@@ -198,7 +198,9 @@ TEST(Tuning, ElbowAgainstAPostSwivelsAway) {
   for (int k = 0; k < t.tuned.numFrames(); ++k) {
     bool inside = false;
     for (const TunedBlock& b : t.report.blocks) inside |= k >= b.firstChanged && k <= b.lastChanged;
-    if (!inside) EXPECT_EQ(t.tuned.characters[0][k], t.original.characters[0][k]) << "frame " << k;
+    if (!inside) {
+      EXPECT_EQ(t.tuned.characters[0][k], t.original.characters[0][k]) << "frame " << k;
+    }
   }
   // The arm leaves and regains its posture without a jump. The swivel moves at most maxJointSpeed; the joint
   // angles follow it through the IK, so their speed bound is looser (about twice).
@@ -353,7 +355,9 @@ TEST(Warp, SearchFromTheNeighboursAnswerFindsTheSameContact) {
   for (double hint : {0.3, 0.4, 0.9, 0.05}) {
     calls = 0;
     EXPECT_EQ(tuning::minFeasibleAlphaNear(p, 0, hint), plain) << hint;
-    if (std::abs(hint - contact) < 0.1) EXPECT_LT(calls, plainCalls) << hint;
+    if (std::abs(hint - contact) < 0.1) {
+      EXPECT_LT(calls, plainCalls) << hint;
+    }
   }
   // Free only in a window below the hint: still found.
   p.feasible = [](int, double a) { return a > 0.2 && a < 0.3; };
