@@ -3,7 +3,6 @@ add_library(porter_animation
   animation_module.cpp
   animation.cpp
   body_world.cpp
-  coverage_grid.cpp
   residual_collisions.cpp
   tuning.cpp
   tuning/warp.cpp

@@ -1,30 +1,25 @@
 #include "animation/body_world.hpp"
 
 #include <algorithm>
-#include <array>
 
-#include "animation/coverage_grid.hpp"
 #include "core/kinematics.hpp"
 
 namespace porter::animation {
 
 namespace {
 
-// Metres added to a placed body's bounds before asking whether the region holds it: touching counts as contact,
-// and rounding must not drop a triangle that touches.
-constexpr double kRegionSlack = 1e-3;
+// Metres added to a body's bounds: touching counts as contact, and rounding must not cull a pair that touches.
+constexpr double kBoxSlack = 1e-3;
 
 }  // namespace
 
-BodyWorld::BodyWorld(const Scene& scene) : BodyWorld(scene, nullptr, nullptr) {}
+BodyWorld::BodyWorld(const Scene& scene) : BodyWorld(scene, nullptr) {}
 
-BodyWorld::BodyWorld(const Scene& scene, const Animation& around) : BodyWorld(scene, &around, nullptr) {}
-
-BodyWorld::BodyWorld(const Scene& scene, CollisionWorld& environment) : BodyWorld(scene, nullptr, &environment) {}
+BodyWorld::BodyWorld(const Scene& scene, CollisionWorld& environment) : BodyWorld(scene, &environment) {}
 
 BodyWorld::~BodyWorld() = default;
 
-BodyWorld::BodyWorld(const Scene& scene, const Animation* around, CollisionWorld* environment)
+BodyWorld::BodyWorld(const Scene& scene, CollisionWorld* environment)
     : scene_(scene), world_(std::make_unique<CollisionWorld>()) {
   objectBox_ = boundsOf(scene.object.collisionShapes);
   for (const CharacterInstance& ci : scene.characters) {
@@ -32,35 +27,10 @@ BodyWorld::BodyWorld(const Scene& scene, const Animation* around, CollisionWorld
     for (const Body& b : ci.character->model.bodies()) boxes.push_back(boundsOf(b.collision));
     bodyBoxes_.push_back(std::move(boxes));
   }
-  if (around && around->numFrames() > 0) {
-    // The region: per frame, the bounds of each character's bodies and of the object, grown by the margin.
-    std::vector<std::pair<Vec3, Vec3>> boxes;
-    const Vec3 margin = Vec3::Constant(magic::kRegionMargin);
-    const auto grow = [&](const Box& box, const Pose& pose, Vec3& lo, Vec3& hi) {
-      if (box.none) return;
-      const Vec3 c = pose * box.centre, e = pose.linear().cwiseAbs() * box.half;
-      lo = lo.cwiseMin(c - e);
-      hi = hi.cwiseMax(c + e);
-    };
-    for (int k = 0; k < around->numFrames(); ++k) {
-      Vec3 lo = Vec3::Constant(1e300), hi = -lo;
-      grow(objectBox_, around->object[k], lo, hi);
-      boxes.push_back({lo - margin, hi + margin});
-      for (int c = 0; c < around->numCharacters(); ++c) {
-        const Model& m = scene.characters[c].character->model;
-        Data d(m);
-        forwardKinematics(m, d, around->characters[c][k]);
-        lo = Vec3::Constant(1e300), hi = -lo;
-        for (int b = 0; b < m.numBodies(); ++b) grow(bodyBoxes_[c][b], d.bodyPoses[b], lo, hi);
-        boxes.push_back({lo - margin, hi + margin});
-      }
-    }
-    region_ = std::make_unique<CoverageGrid>(boxes, magic::kRegionCell, magic::kRegionMaxCells);
-  }
   if (environment) {
     world_->shareEnvironment(*environment);
   } else {
-    addEnvironment(true);
+    for (const EnvironmentItem& it : scene.environment) world_->addStatic(*it.mesh, it.pose, it.name);
     world_->finalize();
   }
   object_ = world_->addGroup(scene.object.collisionShapes, "object");
@@ -143,81 +113,17 @@ BodyWorld::Box BodyWorld::boundsOf(const std::vector<Shape>& shapes) const {
     hi = hi.cwiseMax(c + e);
   }
   if (shapes.empty()) return Box{};
-  return Box{(lo + hi) / 2, (hi - lo) / 2 + Vec3::Constant(kRegionSlack), false};
-}
-
-void BodyWorld::addEnvironment(bool near) {
-  for (const EnvironmentItem& it : scene_.environment) {
-    const TriangleMesh& mesh = *it.mesh;
-    if (!region_) {
-      world_->addStatic(mesh, it.pose, it.name);
-      continue;
-    }
-    const auto [l, h] = mesh.bounds();
-    const Vec3 c = it.pose * ((l + h) / 2), e = it.pose.linear().cwiseAbs() * ((h - l) / 2);
-    const bool touches = region_->touches(c - e, c + e);
-    if (!touches || region_->contains(c - e, c + e)) {  // all in or all out
-      if (touches == near) world_->addStatic(mesh, it.pose, it.name);
-      continue;
-    }
-    std::vector<Vec3> world(mesh.vertices.size());
-    for (std::size_t i = 0; i < world.size(); ++i) world[i] = it.pose * mesh.vertices[i];
-    TriangleMesh part;
-    std::vector<int> index(mesh.vertices.size(), -1);  // mesh vertex -> part vertex
-    for (const auto& t : mesh.triangles) {
-      const Vec3& a = world[t[0]];
-      const Vec3& b = world[t[1]];
-      const Vec3& d = world[t[2]];
-      if (region_->touches(a.cwiseMin(b).cwiseMin(d), a.cwiseMax(b).cwiseMax(d)) != near) continue;
-      std::array<int, 3> pt;
-      for (int i = 0; i < 3; ++i) {
-        if (index[t[i]] < 0) {
-          index[t[i]] = static_cast<int>(part.vertices.size());
-          part.vertices.push_back(mesh.vertices[t[i]]);
-        }
-        pt[i] = index[t[i]];
-      }
-      part.triangles.push_back(pt);
-    }
-    // In the item's frame, moved by its pose: the same world coordinates as the whole item's.
-    if (!part.triangles.empty()) world_->addStatic(part, it.pose, it.name);
-  }
-}
-
-void BodyWorld::keepInRegion(const Box* boxes, const Pose* poses, std::size_t n, const char* moved) {
-  // One test for all the bodies together, which passes almost always; body by body only when it fails.
-  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
-  for (std::size_t b = 0; b < n; ++b) {
-    if (boxes[b].none || (moved && !moved[b])) continue;
-    const Vec3 c = poses[b] * boxes[b].centre, e = poses[b].linear().cwiseAbs() * boxes[b].half;
-    lo = lo.cwiseMin(c - e);
-    hi = hi.cwiseMax(c + e);
-  }
-  if (!(lo.array() <= hi.array()).all() || region_->contains(lo, hi)) return;
-  for (std::size_t b = 0; b < n; ++b) {
-    if (boxes[b].none || (moved && !moved[b])) continue;
-    const Vec3 c = poses[b] * boxes[b].centre, e = poses[b].linear().cwiseAbs() * boxes[b].half;
-    if (!region_->contains(c - e, c + e)) {
-      addEnvironment(false);
-      region_.reset();
-      world_->finalize();
-      return;
-    }
-  }
+  return Box{(lo + hi) / 2, (hi - lo) / 2 + Vec3::Constant(kBoxSlack), false};
 }
 
 void BodyWorld::placeCharacter(int c, const VecX& q) {
   const Model& m = scene_.characters[c].character->model;
   Placement& p = placed_[c];
-  if (p.q.size() != q.size()) {
+  if (p.q.size() != q.size()) {  // the first placement
     forwardKinematics(m, p.data, q);
     p.q = q;
-    if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size());
-    for (int b = 0; b < m.numBodies(); ++b) {
-      world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
-      setBox(groups_[c][b], bodyBoxes_[c][b], p.data.bodyPoses[b]);
-    }
-    return;
+    std::fill(p.moved.begin(), p.moved.end(), 1);
+    return poseBodies(c);
   }
   moveJoints(c, q, false);
 }
@@ -263,8 +169,12 @@ void BodyWorld::moveJoints(int c, const VecX& q, bool everyBody) {
   if (!p.movedJoints.empty()) forwardKinematics(m, p.data, q, p.movedJoints);
   p.q = q;
   if (everyBody) std::fill(p.moved.begin(), p.moved.end(), 1);
-  if (region_) keepInRegion(bodyBoxes_[c].data(), p.data.bodyPoses.data(), p.data.bodyPoses.size(), p.moved.data());
-  for (int b = 0; b < m.numBodies(); ++b)
+  poseBodies(c);
+}
+
+void BodyWorld::poseBodies(int c) {
+  const Placement& p = placed_[c];
+  for (std::size_t b = 0; b < groups_[c].size(); ++b)
     if (p.moved[b]) {
       world_->setPose(groups_[c][b], p.data.bodyPoses[b]);
       setBox(groups_[c][b], bodyBoxes_[c][b], p.data.bodyPoses[b]);
@@ -272,7 +182,6 @@ void BodyWorld::moveJoints(int c, const VecX& q, bool everyBody) {
 }
 
 void BodyWorld::placeObject(const Pose& pose) {
-  if (region_) keepInRegion(&objectBox_, &pose, 1);
   world_->setPose(object_, pose);
   setBox(object_, objectBox_, pose);
 }

@@ -2,9 +2,7 @@
 // The full-body collision world of stages II–III: the environment, every rigid body of every character and the
 // carried object, with the pairs that can never matter filtered out (adjacent links, pairs already touching in
 // the character's rest pose, and each grasping hand with the object it holds). A scene's BVH of 150 k triangles
-// takes 200 ms to build: the pipeline borrows the planner's, built with the scene; built on its own for one
-// animation, the world keeps only the environment near where that animation moves (the few thousand triangles
-// the characters pass by).
+// takes 200 ms to build: the pipeline borrows the planner's, built with the scene.
 #include <memory>
 #include <vector>
 
@@ -13,17 +11,6 @@
 
 namespace porter::animation {
 
-class CoverageGrid;
-
-namespace magic {
-/// Metres kept around every body and the object on every frame of the animation the world is built for: tuning
-/// swings an elbow or shifts the object about this far (farther only costs the rest of the environment).
-constexpr double kRegionMargin = 0.3;
-/// Metres: the region's voxel edge, and the most voxels it may have (the edge grows in a large scene).
-constexpr double kRegionCell = 0.1;
-constexpr long kRegionMaxCells = 2'000'000;
-}  // namespace magic
-
 /// The behaviour chain a body belongs to (§4.2); the object counts with the grasp chain (§5.3).
 using Chain = DofGroup;
 
@@ -31,10 +18,6 @@ class BodyWorld {
 public:
   /// scene: with assets loaded; kept by reference. The whole environment.
   explicit BodyWorld(const Scene& scene);
-  /// The environment near `around` only (every body and the object on every frame, magic::kRegionMargin
-  /// around them). A placement that leaves that region first adds the rest, so every answer is the whole
-  /// environment's.
-  BodyWorld(const Scene& scene, const Animation& around);
   /// The whole environment, shared with `environment` (a world holding exactly the scene's environment, built
   /// already: the planner's), so nothing is built here.
   BodyWorld(const Scene& scene, CollisionWorld& environment);
@@ -75,8 +58,6 @@ public:
 
   CollisionWorld& world() { return *world_; }
   std::uint64_t checks() const { return world_->checkCount(); }
-  /// True while only the region near the animation is in the world.
-  bool culled() const { return region_ != nullptr; }
 
 private:
   struct Box {
@@ -90,15 +71,12 @@ private:
     std::vector<char> moved;      // per joint, in the last placement
     std::vector<int> movedJoints;  // the same as a list
   };
-  BodyWorld(const Scene& scene, const Animation* around, CollisionWorld* environment);
+  BodyWorld(const Scene& scene, CollisionWorld* environment);
   // Places character c at q from its current placement, moving the joints that differ (every body's pose set
   // again when everyBody: the placement was just copied from another frame's).
   void moveJoints(int c, const VecX& q, bool everyBody);
-  // The environment's triangles, only those near the region when `near`, only the others when not.
-  void addEnvironment(bool near);
-  // Adds the rest of the environment when one of n bodies (or the object) of `boxes` placed at `poses` leaves
-  // the region; moved (size n, or null for all): the bodies to look at.
-  void keepInRegion(const Box* boxes, const Pose* poses, std::size_t n, const char* moved = nullptr);
+  // Sets the world pose and bounds of character c's bodies that moved in its last placement.
+  void poseBodies(int c);
   Box boundsOf(const std::vector<Shape>& shapes) const;
   // Group g's world bounds from its shapes' local box placed at pose.
   void setBox(GroupId g, const Box& box, const Pose& pose);
@@ -112,7 +90,6 @@ private:
   GroupId object_ = -1;
   std::vector<std::vector<Box>> bodyBoxes_;  // [c][b]: each body's collision shapes' bounds
   Box objectBox_;
-  std::unique_ptr<CoverageGrid> region_;     // null: the whole environment is in
   std::vector<Placement> placed_;
   std::vector<std::vector<std::unique_ptr<Placement>>> frames_;  // [c][frame]: that frame's placement, when known
   std::vector<std::pair<Vec3, Vec3>> groupBox_;  // per group: world bounds where it was last placed

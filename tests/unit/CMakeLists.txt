@@ -34,7 +34,6 @@ gtest_discover_tests(porter_unit_planner DISCOVERY_MODE PRE_TEST)
 add_executable(porter_unit_animation
   test_animation_module.cpp
   test_residual_collisions.cpp
-  test_coverage_grid.cpp
   test_tuning.cpp
   test_bvh.cpp
   test_bvh_export.cpp

@@ -94,36 +94,19 @@ TEST(ResidualCollisions, BlocksGroupContiguousFramesPerChain) {
   EXPECT_EQ(adaptBlocks, 2);
 }
 
-TEST(ResidualCollisions, CulledAndBorrowedWorldsAnswerAsTheWhole) {
+TEST(ResidualCollisions, BorrowedWorldAnswersAsTheWhole) {
   const Scene s = barScene();
   const Animation a = walkUnderBar(s, 21);
   const std::unique_ptr<CollisionWorld> planner = makeCollisionWorld(s);  // what the pipeline lends
-  BodyWorld whole(s), culled(s, a), borrowed(s, *planner);
-  EXPECT_TRUE(culled.culled());
-  EXPECT_FALSE(borrowed.culled());
+  BodyWorld whole(s), borrowed(s, *planner);
   const ResidualReport r = findResidualCollisions(whole, a);
   ASSERT_FALSE(r.collisions.empty());
-  for (BodyWorld* w : {&culled, &borrowed}) {
-    const ResidualReport rc = findResidualCollisions(*w, a);
-    ASSERT_EQ(r.collisions.size(), rc.collisions.size());
-    for (std::size_t i = 0; i < r.collisions.size(); ++i) {
-      EXPECT_EQ(r.collisions[i].frame, rc.collisions[i].frame);
-      EXPECT_EQ(r.collisions[i].chain, rc.collisions[i].chain);
-    }
+  const ResidualReport rc = findResidualCollisions(borrowed, a);
+  ASSERT_EQ(r.collisions.size(), rc.collisions.size());
+  for (std::size_t i = 0; i < r.collisions.size(); ++i) {
+    EXPECT_EQ(r.collisions[i].frame, rc.collisions[i].frame);
+    EXPECT_EQ(r.collisions[i].chain, rc.collisions[i].chain);
   }
-  EXPECT_TRUE(culled.culled());  // the animation stayed in its region
-}
-
-TEST(ResidualCollisions, PlacementOutsideTheRegionBringsTheRestOfTheEnvironment) {
-  const Scene s = barScene();
-  const Animation near = walkUnderBar(s, 3);  // x = 0 .. 0.2: the bar at 1 m is left out
-  BodyWorld world(s, near);
-  ASSERT_TRUE(world.culled());
-  VecX q = near.characters[0][0];
-  q[0] = 0.9;  // the head in the bar
-  world.placeCharacter(0, q);
-  EXPECT_FALSE(world.culled());
-  EXPECT_TRUE(world.chainCollides(0, Chain::Adaptability));
 }
 
 TEST(ResidualCollisions, RememberedFramePlacementsAnswerAsFreshOnes) {
