@@ -27,12 +27,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 // through the belly: on the columns, some 450 frames of residual self-collision, against none with this.
 HumanArmComfort carryingComfort(const Character& ch, const Arm& arm) {
   HumanArmComfort c;
-  c.posture.resize(7);
-  int i = 0;
-  for (int j : arm.joints) {
-    const Joint& jt = ch.model.joint(j);
-    for (int d = 0; d < jt.nq && i < 7; ++d) c.posture[i++] = ch.rest[jt.idxQ + d];
-  }
+  c.posture = armAngles(ch.model, arm, ch.rest);
   c.wristWeight = magic::kCarryWristWeight;
   return c;
 }

@@ -294,8 +294,7 @@ int GraspFeasibility::characterFailures(int c, const Pose& relative, bool firstO
   int n = 0;
   if (clearance_)
     for (const auto& [tc, group] : clearance_->trunks) {
-      if (tc != c) continue;
-      clearance_->world.setPose(group, Pose::Identity());
+      if (tc != c) continue;  // the trunks stay at the identity: `relative` is in their base frame
       clearance_->world.setPose(clearance_->object, relative);
       if (clearance_->world.collides(group, clearance_->object)) {
         if (firstOnly) return 1;

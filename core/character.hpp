@@ -40,6 +40,10 @@ struct Character {
   double rootHeight() const;
 };
 
+/// The arm's joint coordinates in q (every arm joint's, shoulder first), and the same written back into q.
+VecX armAngles(const Model& model, const Arm& arm, const VecX& q);
+void setArmAngles(const Model& model, const Arm& arm, const VecX& angles, VecX& q);
+
 /// Loads a character data file; a mannequin is scaled uniformly to `height` (0 keeps the file's height).
 /// Throws porter::Error with the file and JSON path on a bad file.
 Character loadCharacter(const std::string& path, double height = 0);

@@ -614,8 +614,7 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<Part>> meshParts;           ///< one prototype part per mesh
   std::map<const TriangleMesh*, std::pair<MeshPtr, const Part*>> meshCache;  ///< mesh -> its prototype
   std::vector<Group> groups;
-  std::vector<int> near;              ///< environment triangles near a group (vsEnvironment's scratch)
-  std::vector<int> nearAll;           ///< environment triangles near several groups (groupsVsEnvironment's)
+  std::vector<int> near;              ///< environment triangles near a group or several (gatherNear's)
   std::vector<GroupId> nearGroups;    ///< those groups (groupsVsEnvironment's scratch)
   std::vector<AabbPair> groupBounds, otherBounds;  ///< anyCollision's scratch
   std::vector<std::uint8_t> ignored;  ///< numGroups x numGroups
@@ -772,35 +771,42 @@ struct CollisionWorld::Impl {
     return GroupId(groups.size() - 1);
   }
 
+  /// The environment triangles whose BVH leaves meet [lo, hi], into `near`; false when more than
+  /// kGroupCandidates do (crowded: better each part walks the BVH for its own box).
+  bool gatherNear(const Vec3& lo, const Vec3& hi) {
+    near.clear();
+    return !env->walk(lo, hi, [&](int i) {
+      near.push_back(i);
+      return near.size() > magic::kGroupCandidates;
+    });
+  }
+
+  /// g's parts against the triangles in `near`; g is placed only when one of them meets its bounds.
+  bool vsNear(Group& g) {
+    Vec3 blo, bhi;
+    g.bounds(blo, bhi);
+    const Vec3 s = Vec3::Constant(magic::kAabbSlack);
+    for (int i : near) {
+      const Tri& t = env->tris[i];
+      const Vec3 tlo = t.v[0].cwiseMin(t.v[1]).cwiseMin(t.v[2]) - s;
+      const Vec3 thi = t.v[0].cwiseMax(t.v[1]).cwiseMax(t.v[2]) + s;
+      if (!overlaps(blo, bhi, tlo, thi)) continue;
+      g.update();
+      for (const Placed& q : g.placed)
+        if (overlaps(q.lo, q.hi, tlo, thi) && placedVsTriangle(q, t)) return true;
+    }
+    return false;
+  }
+
   bool vsEnvironment(Group& g) {
     if (envDirty) finalize();
     if (!g.enabled || env->empty() || g.parts.empty()) return false;
     Vec3 blo, bhi;
     g.bounds(blo, bhi);
     if (env->clearOf(blo, bhi)) return false;
-    if (g.parts.size() > 1) {
-      // Many parts (a piano of a hundred boxes): one walk for the whole group's box first; usually it finds no
-      // triangle at all (then no part is placed), or a few that each part then meets only where their boxes
-      // overlap.
-      near.clear();
-      const bool crowded = env->walk(blo, bhi, [&](int i) {
-        near.push_back(i);
-        return near.size() > magic::kGroupCandidates;
-      });
-      if (!crowded && near.empty()) return false;
-      g.update();
-      if (!crowded) {
-        const Vec3 s = Vec3::Constant(magic::kAabbSlack);
-        for (int i : near) {
-          const Tri& t = env->tris[i];
-          const Vec3 tlo = t.v[0].cwiseMin(t.v[1]).cwiseMin(t.v[2]) - s;
-          const Vec3 thi = t.v[0].cwiseMax(t.v[1]).cwiseMax(t.v[2]) + s;
-          for (const Placed& q : g.placed)
-            if (overlaps(q.lo, q.hi, tlo, thi) && placedVsTriangle(q, t)) return true;
-        }
-        return false;
-      }
-    }
+    // Many parts (a piano of a hundred boxes): one walk for the whole group's box first; usually it finds no
+    // triangle at all (then no part is placed), or a few that each part then meets only where their boxes overlap.
+    if (g.parts.size() > 1 && gatherNear(blo, bhi)) return vsNear(g);
     g.update();
     for (const Placed& q : g.placed)
       if (placedVsSoup(q, *env)) return true;
@@ -826,33 +832,10 @@ struct CollisionWorld::Impl {
       lo = lo.cwiseMin(blo);
       hi = hi.cwiseMax(bhi);
     }
-    if (nearGroups.empty()) return false;
-    if (nearGroups.size() > 1) {
-      nearAll.clear();
-      const bool crowded = env->walk(lo, hi, [&](int i) {
-        nearAll.push_back(i);
-        return nearAll.size() > magic::kGroupCandidates;
-      });
-      if (!crowded) {
-        const Vec3 s = Vec3::Constant(magic::kAabbSlack);
-        for (GroupId id : nearGroups) {
-          Group& g = groups[id];
-          Vec3 blo, bhi;
-          g.bounds(blo, bhi);
-          bool placed = false;
-          for (int i : nearAll) {
-            const Tri& t = env->tris[i];
-            const Vec3 tlo = t.v[0].cwiseMin(t.v[1]).cwiseMin(t.v[2]) - s;
-            const Vec3 thi = t.v[0].cwiseMax(t.v[1]).cwiseMax(t.v[2]) + s;
-            if (!overlaps(blo, bhi, tlo, thi)) continue;
-            if (!placed) g.update();
-            placed = true;
-            for (const Placed& q : g.placed)
-              if (overlaps(q.lo, q.hi, tlo, thi) && placedVsTriangle(q, t)) return true;
-          }
-        }
-        return false;
-      }
+    if (nearGroups.size() > 1 && gatherNear(lo, hi)) {
+      for (GroupId id : nearGroups)
+        if (vsNear(groups[id])) return true;
+      return false;
     }
     for (GroupId id : nearGroups)
       if (vsEnvironment(groups[id])) return true;

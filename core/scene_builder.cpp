@@ -670,7 +670,7 @@ SceneConfig formation(const std::vector<Carrier>& cs, double x, double y, double
 }
 
 void addCarriers(Scene& s, const std::vector<Carrier>& cs) {
-  for (const Carrier& k : cs) s.characters.push_back({k.name, k.type, k.height, nullptr});
+  for (const Carrier& k : cs) s.characters.push_back({k.name, k.type, k.height, nullptr, ""});
 }
 
 /// Hand under a surface, palm up (pressing along +Z), fingers along the carrier's facing `heading` (object

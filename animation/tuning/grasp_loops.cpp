@@ -7,28 +7,6 @@
 
 namespace porter::animation::tuning {
 
-VecX armAngles(const Model& model, const Arm& arm, const VecX& q) {
-  int n = 0;
-  for (int j : arm.joints) n += model.joint(j).nq;
-  VecX a(n);
-  int i = 0;
-  for (int j : arm.joints) {
-    const Joint& jt = model.joint(j);
-    a.segment(i, jt.nq) = q.segment(jt.idxQ, jt.nq);
-    i += jt.nq;
-  }
-  return a;
-}
-
-void setArmAngles(const Model& model, const Arm& arm, const VecX& angles, VecX& q) {
-  int i = 0;
-  for (int j : arm.joints) {
-    const Joint& jt = model.joint(j);
-    q.segment(jt.idxQ, jt.nq) = angles.segment(i, jt.nq);
-    i += jt.nq;
-  }
-}
-
 GraspLoops::GraspLoops(const Scene& scene) : scene_(scene) {
   for (const Grasp& g : scene.object.grasps) {
     const int c = characterIndex(scene, g.character);

@@ -49,8 +49,4 @@ private:
   std::vector<GraspLoop> loops_;
 };
 
-/// The arm angles (every arm joint's coordinates, shoulder first) of q.
-VecX armAngles(const Model& model, const Arm& arm, const VecX& q);
-void setArmAngles(const Model& model, const Arm& arm, const VecX& angles, VecX& q);
-
 }  // namespace porter::animation::tuning
