@@ -15,6 +15,7 @@ add_executable(porter
   import_ompl_command.cpp
   verify_command.cpp
   options.cpp
+  progress_printer.cpp
 )
 target_link_libraries(porter PRIVATE porter_animation porter_plugins porter_verify)
 target_compile_definitions(porter PRIVATE PORTER_VERSION="${PROJECT_VERSION}")

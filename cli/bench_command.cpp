@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/progress_printer.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "core/scene_json.hpp"
@@ -135,10 +136,21 @@ nlohmann::json rowJson(const Row& r) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& args) {
-  Options o(args, "porter bench [SCENES...] [--runs N] [--planner NAME]... [--json FILE]");
+  Options o(args, "porter bench [SCENES...] [--runs N] [--planner NAME]... [--time-limit SECONDS] [--json FILE] [--quiet]",
+            "Runs every stage on each scene (names of data/scenes/ or scene files; default: the five shipped\n"
+            "ones) with seeds 1..N, at the scene's frame rate and at twice it, and prints the paper's timing\n"
+            "tables with success counts, collision checks and where stage I's time goes.\n"
+            "\n"
+            "  --runs N               seeds 1..N (default 10)\n"
+            "  --planner NAME         a planner to compare (repeatable; default visprm)\n"
+            "  --time-limit SECONDS   stage I's budget per run, for every planner (default: each scene's)\n"
+            "  --json FILE            the figures as JSON (default bench.json)\n"
+            "  --quiet                no progress lines on stderr\n");
   const long runs = o.integer("--runs", 10);
   std::vector<std::string> planners = o.values("--planner");
   const std::string jsonOut = o.value("--json", "bench.json");
+  const double timeLimit = o.seconds("--time-limit", 0);
+  const bool quiet = o.flag("--quiet");
   std::vector<std::string> scenes = o.positionals();
   o.finish();
   if (runs < 1) throw Error("--runs must be at least 1");
@@ -147,6 +159,11 @@ int runBench(const std::vector<std::string>& args) {
 
   nlohmann::json all = nlohmann::json::array();
   std::vector<std::string> profiles;  // printed under the table
+  std::cout << "budget: stage I may take ";
+  if (timeLimit > 0) std::cout << timeLimit << " s";
+  else std::cout << "each scene's time_limit";
+  std::cout << " per run, every planner alike (the default planner learns on with growing caps until the query is "
+               "answered)\n\n";
   std::cout << "| scene | planner | ok | fps | No. frames | learn ms | I. path ms | I. trajectory ms | II. locomotion ms | "
                "II. manipulation ms | III. residual ms | total ms | target ms | slowest | nodes | collision checks | "
                "colliding frames before → after | animation frames/s/character |\n"
@@ -161,6 +178,8 @@ int runBench(const std::vector<std::string>& args) {
         animation::PipelineOptions po;
         po.planning.planner = pl;
         po.planning.seed = static_cast<std::uint64_t>(r + 1);
+        po.planning.timeLimit = timeLimit;
+        po.planning.progress = progressPrinter("porter bench " + scene.name + " " + pl + " seed " + std::to_string(r + 1), quiet);
         po.fps = fps[0];
         animation::Pipeline pipe(scene, po);
         const bool ok = pipe.run();
@@ -198,6 +217,7 @@ int runBench(const std::vector<std::string>& args) {
         j["planner"] = pl;
         j["runs"] = runs;
         j["fps"] = fps[i];
+        j["time_limit_s"] = timeLimit > 0 ? timeLimit : scene.parameters.timeLimit;
         if (target > 0) j["target_total_s"] = target;
         all.push_back(j);
       }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "core/scene_json.hpp"
@@ -12,6 +13,10 @@ namespace porter::cli {
 int runInfo(const std::vector<std::string>& args) {
   std::string file;
   bool json = false;
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h")
+      throw HelpRequested{"usage: porter info SCENE [--json]\n\nPrints the scene's polygons (Table I of the paper), "
+                          "reduced DOFs and characters; --json prints them as JSON.\n"};
   for (const std::string& a : args) {
     if (a == "--json") json = true;
     else if (!a.empty() && a[0] == '-') throw Error("unknown option '" + a + "' (usage: porter info SCENE [--json])");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "core/error.hpp"
 #include "plugins/host/plugin_loader.hpp"
 
@@ -16,16 +17,20 @@ void usage(std::ostream& out) {
          "\n"
          "commands:\n"
          "  info SCENE [--json]     polygons, reduced DOFs and characters of a scene\n"
-         "  plan SCENE [options]    plan the scene: --stage plan, --seed N, --planner NAME, --roadmap FILE,\n"
-         "                          --out DIR, --fps F; writes DIR/report.json and DIR/path.json\n"
-         "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --json FILE\n"
+         "  plan SCENE [options]    plan, animate and tune the scene: --stage plan, --seed N, --planner NAME,\n"
+         "                          --time-limit SECONDS, --roadmap FILE, --out DIR, --fps F, --quiet;\n"
+         "                          writes DIR/report.json, path.json, animation.glb and BVH\n"
+         "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --time-limit SECONDS,\n"
+         "                          --json FILE, --quiet\n"
          "  verify FILE.glb|DIR     check an exported animation frame by frame (intersections, grasp closure):\n"
          "                          --tolerance M (0.001), --json FILE; exit 5 when not clean\n"
          "  plugins [--json]        the plugins loaded (planners, steering methods, character formats), from where\n"
          "  import-ompl PROBLEM.cfg --out SCENE.json\n"
          "                          an OMPL.app rigid-body problem as a scene (robot mesh as the object)\n"
          "  version                 print the version\n"
-         "  help                    this text\n";
+         "  help                    this text\n"
+         "\n"
+         "porter COMMAND --help prints what each of a command's options means.\n";
 }
 
 }  // namespace
@@ -53,6 +58,9 @@ int main(int argc, char** argv) {
     std::cerr << "porter: unknown command '" << cmd << "'\n\n";
     usage(std::cerr);
     return 2;
+  } catch (const porter::cli::HelpRequested& h) {
+    std::cout << h.text;
+    return 0;
   } catch (const porter::Error& e) {
     std::cerr << "porter " << cmd << ": " << e.what() << "\n";
     return 1;

@@ -1,13 +1,17 @@
 #include "cli/options.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "core/error.hpp"
 
 namespace porter::cli {
 
-Options::Options(std::vector<std::string> args, std::string usage)
-    : args_(std::move(args)), used_(args_.size(), false), usage_(std::move(usage)) {}
+Options::Options(std::vector<std::string> args, std::string usage, std::string help)
+    : args_(std::move(args)), used_(args_.size(), false), usage_(std::move(usage)) {
+  for (const std::string& a : args_)
+    if (a == "--help" || a == "-h") throw HelpRequested{"usage: " + usage_ + "\n" + (help.empty() ? "" : "\n" + help)};
+}
 
 std::string Options::positional(const std::string& what) {
   for (std::size_t i = 0; i < args_.size(); ++i) {
@@ -63,6 +67,16 @@ double Options::number(const std::string& name, double fallback) {
   char* end = nullptr;
   const double r = std::strtod(v.c_str(), &end);
   if (!end || *end) throw Error(name + ": expected a number, got '" + v + "'");
+  return r;
+}
+
+double Options::seconds(const std::string& name, double fallback) {
+  const std::string v = value(name, "");
+  if (v.empty()) return fallback;
+  char* end = nullptr;
+  const double r = std::strtod(v.c_str(), &end);
+  if (!end || *end || v.empty()) throw Error(name + ": expected a number of seconds, got '" + v + "'");
+  if (!(r > 0) || !std::isfinite(r)) throw Error(name + ": expected a number of seconds > 0, got '" + v + "'");
   return r;
 }
 

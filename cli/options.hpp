@@ -5,9 +5,15 @@
 
 namespace porter::cli {
 
+/// Thrown by Options when the arguments ask for --help (or -h): main prints the text and exits 0.
+struct HelpRequested {
+  std::string text;
+};
+
 class Options {
 public:
-  Options(std::vector<std::string> args, std::string usage);
+  /// usage: the one-line synopsis (also in errors); help: what each option means, for --help.
+  Options(std::vector<std::string> args, std::string usage, std::string help = "");
   /// The next positional argument; throws with the usage when missing.
   std::string positional(const std::string& what);
   /// Every remaining positional argument.
@@ -18,6 +24,8 @@ public:
   long integer(const std::string& name, long fallback);
   double number(const std::string& name, double fallback);
   bool flag(const std::string& name);
+  /// A time limit in seconds: a number > 0 (fallback when absent).
+  double seconds(const std::string& name, double fallback);
   /// Throws when an argument was not used.
   void finish();
 

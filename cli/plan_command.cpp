@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/progress_printer.hpp"
 #include "core/error.hpp"
 #include "core/scene_json.hpp"
 #include "animation/export/bvh_export.hpp"
@@ -28,15 +29,37 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
 }  // namespace
 
 int runPlan(const std::vector<std::string>& args) {
-  Options o(args, "porter plan SCENE [--stage plan|animate|tune] [--seed N] [--planner NAME] [--roadmap FILE] "
-                  "[--out DIR] [--fps F] [--motions DIR] [--ntry N]");
+  Options o(args,
+            "porter plan SCENE [--stage plan|animate|tune] [--seed N] [--planner NAME] [--time-limit SECONDS] "
+            "[--roadmap FILE] [--out DIR] [--fps F] [--motions DIR] [--ntry N] [--quiet]",
+            "Plans the scene (stage I), animates it (stage II) and tunes the animation (stage III), replanning\n"
+            "after a tuning failure (Algorithm 3). Writes DIR/report.json, path.json, animation.glb and a BVH\n"
+            "per mannequin.\n"
+            "\n"
+            "  --stage plan|animate|tune  stop after this stage (default tune: all three)\n"
+            "  --seed N                   seed of every random choice (default: the scene's)\n"
+            "  --planner NAME             visprm (default), prm, rrtconnect, or a plugin's (porter plugins)\n"
+            "  --time-limit SECONDS       stage I's budget: learning and query together, each replanning again;\n"
+            "                             the default planner learns on with growing caps until the query is\n"
+            "                             answered or the time is up (default: the scene's time_limit, 60 s)\n"
+            "  --roadmap FILE             load the roadmap from FILE when it fits the scene, else learn and save it\n"
+            "  --out DIR                  output folder (default porter-out)\n"
+            "  --fps F                    frame rate of the animation (default: the scene's)\n"
+            "  --motions DIR              motion library folder (default: the built-in one)\n"
+            "  --ntry N                   replanning attempts after a tuning failure (default: the scene's)\n"
+            "  --quiet                    no progress lines on stderr\n"
+            "\n"
+            "Exit status: 0 success, 1 bad input, 4 no plan (report.json says why).\n");
   const std::string file = o.positional("SCENE");
   const std::string stage = o.value("--stage", "tune");
   const std::string out = o.value("--out", "porter-out");
+  const bool quiet = o.flag("--quiet");
   animation::PipelineOptions po;
   po.planning.planner = o.value("--planner", "");
   po.planning.seed = static_cast<std::uint64_t>(o.integer("--seed", 0));
   po.planning.roadmapFile = o.value("--roadmap", "");
+  po.planning.timeLimit = o.seconds("--time-limit", 0);
+  po.planning.progress = progressPrinter("porter plan", quiet);
   po.fps = o.number("--fps", 0);
   po.motions = o.value("--motions", "");
   po.ntry = static_cast<int>(o.integer("--ntry", -1));  // default: the scene's
@@ -72,6 +95,8 @@ int runPlan(const std::vector<std::string>& args) {
   report["fps"] = planned ? plan.trajectory().fps : (po.fps > 0 ? po.fps : scene.parameters.fps);
   report["duration_s"] = planned ? plan.trajectory().duration : 0.0;
   report["collision_checks"] = plan.collisionChecks();
+  report["time_limit_s"] = plan.timeLimit();
+  report["anytime_rounds"] = plan.times().anytimeRounds;
   report["roadmap"] = {{"nodes", rm.count(planner::NodeKind::Guard) + rm.count(planner::NodeKind::Connector) +
                                     rm.count(planner::NodeKind::Guide)},
                        {"guards", rm.count(planner::NodeKind::Guard)},

@@ -715,6 +715,7 @@ std::string compareScenes(const Scene& a, const Scene& b, double tol) {
   c.num("/parameters/bezier_distance", p.bezierDistance, q.bezierDistance);
   c.num("/parameters/turning_radius", p.turningRadius, q.turningRadius);
   c.num("/parameters/collision_step", p.collisionStep, q.collisionStep);
+  c.num("/parameters/time_limit", p.timeLimit, q.timeLimit);
   return c.diff;
 }
 

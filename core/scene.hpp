@@ -121,6 +121,10 @@ struct PlanningParameters {
   double bezierDistance = 0.4;     ///< distance of the inner Bezier control points (§5.1), metres
   double turningRadius = 0;        ///< Reeds–Shepp turning radius override, metres; 0 keeps each robot's own
   double collisionStep = 0.02;     ///< resolution of local-path collision checking, metres
+  /// Seconds stage I may take (learning and query; each replanning again). While the query is unanswered and
+  /// time remains, the default planner learns on with growing caps (anytime).
+  double timeLimit = kDefaultTimeLimit;
+  static constexpr double kDefaultTimeLimit = 60;
 };
 
 struct Scene {

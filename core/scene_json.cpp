@@ -176,7 +176,7 @@ SceneConfig readConfig(const JsonNode& n, const Scene& s) {
 PlanningParameters readParameters(const JsonNode& n) {
   n.requireObject();
   onlyKeys(n, {"planner", "v_max", "a_max", "fps", "ntry", "seed", "bezier_distance", "turning_radius",
-               "collision_step"});
+               "collision_step", "time_limit"});
   PlanningParameters p;
   if (n.has("planner")) p.planner = nonEmpty(n["planner"]);
   if (n.has("v_max")) p.vMax = n["v_max"].positive();
@@ -191,6 +191,7 @@ PlanningParameters readParameters(const JsonNode& n) {
   if (n.has("bezier_distance")) p.bezierDistance = n["bezier_distance"].positive();
   if (n.has("turning_radius")) p.turningRadius = nonNegative(n["turning_radius"]);
   if (n.has("collision_step")) p.collisionStep = n["collision_step"].positive();
+  if (n.has("time_limit")) p.timeLimit = n["time_limit"].positive();
   return p;
 }
 
@@ -480,6 +481,7 @@ json sceneToJson(const Scene& s) {
                      {"ntry", p.ntry},              {"seed", p.seed},
                      {"bezier_distance", r9(p.bezierDistance)}, {"turning_radius", r9(p.turningRadius)},
                      {"collision_step", r9(p.collisionStep)}};
+  if (p.timeLimit != PlanningParameters::kDefaultTimeLimit) j["parameters"]["time_limit"] = r9(p.timeLimit);
 
   json cs = json::array();
   for (const CharacterInstance& c : s.characters) {

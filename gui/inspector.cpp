@@ -206,6 +206,13 @@ bool Inspector::run(Stage stage) {
     resetResults();
     an::PipelineOptions options;
     options.planning = panel_->options();
+    // Stage I's budget and counters for the panel, from the worker thread (poll() shows them).
+    options.planning.progressInterval = magic::kSnapshotMs / 1000.0;
+    options.planning.progress = [this](const pl::PlanningProgress& pr) {
+      std::lock_guard<std::mutex> lock(snapshotMutex_);
+      progress_ = pr;
+      ++progressVersion_;
+    };
     try {
       pipeline_ = std::make_unique<an::Pipeline>(*scene_, options);
     } catch (const std::exception& e) {
@@ -278,6 +285,15 @@ bool Inspector::run(Stage stage) {
 void Inspector::waitIdle() { worker_->wait(); }
 
 void Inspector::poll() {
+  bool budgetShown = false;  // stage I reports its budget and counters: they take the counters line
+  {
+    std::lock_guard<std::mutex> lock(snapshotMutex_);
+    budgetShown = progressVersion_ > 0;
+    if (progressVersion_ != shownProgress_) {
+      shownProgress_ = progressVersion_;
+      panel_->setProgress(progress_);
+    }
+  }
   if ((running_ != Stage::Learn && running_ != Stage::All) || !roadmap_) return;
   std::unique_ptr<pl::Roadmap> copy;
   {
@@ -289,10 +305,11 @@ void Inspector::poll() {
   }
   if (copy) {
     roadmap_->update(*copy);
-    panel_->setCounters(copy->numNodes(), copy->count(pl::NodeKind::Guard), copy->count(pl::NodeKind::Connector),
-                        copy->numEdges(), checks_.load());
+    if (!budgetShown)
+      panel_->setCounters(copy->numNodes(), copy->count(pl::NodeKind::Guard), copy->count(pl::NodeKind::Connector),
+                          copy->numEdges(), checks_.load());
     view_->update();
-  } else {
+  } else if (!budgetShown) {
     panel_->countersLabel()->setText(tr("%1 nodes, %2 collision checks").arg(nodes_.load()).arg(checks_.load()));
   }
 }

@@ -142,6 +142,8 @@ private:
   std::mutex snapshotMutex_;
   std::unique_ptr<porter::planner::Roadmap> snapshot_;
   int snapshotVersion_ = 0, drawnVersion_ = 0;
+  porter::planner::PlanningProgress progress_;  // under snapshotMutex_
+  unsigned progressVersion_ = 0, shownProgress_ = 0;
   std::atomic<int> nodes_{0};
   std::atomic<std::uint64_t> checks_{0};
 

@@ -56,6 +56,14 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   connectDistance_->setDecimals(2);
   connectDistance_->setSpecialValueText(tr("unbounded"));
   connectDistance_->setValue(std::isfinite(defaults.maxConnectDistance) ? defaults.maxConnectDistance : 0);
+  timeLimit_ = new QDoubleSpinBox;
+  timeLimit_->setObjectName("timeLimit");
+  timeLimit_->setRange(0, 86400);
+  timeLimit_->setDecimals(1);
+  timeLimit_->setSuffix(tr(" s"));
+  timeLimit_->setSpecialValueText(tr("scene's"));
+  timeLimit_->setToolTip(tr("Stage I's budget: learning goes on with growing caps until the query is answered or "
+                            "the time is up"));
   shortcuts_ = new QSpinBox;
   shortcuts_->setObjectName("shortcuts");
   shortcuts_->setRange(0, 100000);
@@ -67,6 +75,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Seed"), seed_);
   form->addRow(tr("Max failures"), maxFailures_);
   form->addRow(tr("Max nodes"), maxNodes_);
+  form->addRow(tr("Time limit"), timeLimit_);
   form->addRow(tr("Connect distance"), connectDistance_);
   form->addRow(tr("Shortcut tries"), shortcuts_);
 
@@ -169,6 +178,7 @@ porter::planner::PathPlanningOptions PlanningPanel::options() const {
   o.shortcutIterations = shortcuts_->value();
   o.plannerOptions.maxFailures = maxFailures_->value();
   o.plannerOptions.maxNodes = maxNodes_->value();
+  o.timeLimit = timeLimit_->value();  // 0: the scene's
   o.plannerOptions.maxConnectDistance =
       connectDistance_->value() > 0 ? connectDistance_->value() : std::numeric_limits<double>::infinity();
   return o;
@@ -205,8 +215,21 @@ void PlanningPanel::setState(int done, bool busy, bool scene) {
   tune_->setEnabled(idle && done >= static_cast<int>(Stage::Animate));
   all_->setEnabled(idle);
   cancel_->setEnabled(busy);
-  for (QWidget* w : std::initializer_list<QWidget*>{planner_, seed_, maxFailures_, maxNodes_, connectDistance_, shortcuts_})
+  for (QWidget* w : std::initializer_list<QWidget*>{planner_, seed_, maxFailures_, maxNodes_, timeLimit_, connectDistance_, shortcuts_})
     w->setEnabled(!busy);
+}
+
+void PlanningPanel::setProgress(const porter::planner::PlanningProgress& p) {
+  const QString budget = p.limit > 0 ? tr("%1 s of %2 s").arg(p.elapsed, 0, 'f', 1).arg(p.limit, 0, 'f', 0)
+                                     : tr("%1 s").arg(p.elapsed, 0, 'f', 1);
+  QString phase = QString::fromStdString(p.phase);
+  if (p.round > 0) phase += tr(", round %1").arg(p.round + 1);
+  counters_->setText(tr("%1 · %2 · %3 nodes in %4 components · %5 collision checks · guide %6 expansions")
+                         .arg(budget, phase)
+                         .arg(p.nodes)
+                         .arg(p.components)
+                         .arg(static_cast<quint64>(p.collisionChecks))
+                         .arg(p.guideExpansions));
 }
 
 void PlanningPanel::setCounters(int nodes, int guards, int connectors, int edges, quint64 checks) {

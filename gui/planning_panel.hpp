@@ -45,6 +45,9 @@ public:
   /// Enables what can run: `done` is the last stage finished (-1: none), `busy` a job runs, `scene` one is open.
   void setState(int done, bool busy, bool scene);
   void setCounters(int nodes, int guards, int connectors, int edges, quint64 checks);
+  /// Stage I at work: elapsed time against the budget, phase, nodes, components, checks, guide expansions.
+  void setProgress(const porter::planner::PlanningProgress& p);
+  QDoubleSpinBox* timeLimitBox() const { return timeLimit_; }
   void setStageTime(Stage s, double seconds, bool ok);
   /// Marks a stage whose run was cancelled (its earlier results, if any, stay).
   void setStageCancelled(Stage s);
@@ -57,7 +60,7 @@ signals:
 private:
   QComboBox* planner_;
   QSpinBox *seed_, *maxFailures_, *maxNodes_, *shortcuts_;
-  QDoubleSpinBox* connectDistance_;
+  QDoubleSpinBox *connectDistance_, *timeLimit_;
   QPushButton *learn_, *plan_, *animate_, *tune_, *all_, *cancel_, *closeUp_;
   QProgressBar* progress_;
   QLabel* counters_;

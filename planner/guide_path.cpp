@@ -44,9 +44,10 @@ struct Search {
   bool leadBound;    ///< the lead walker's Reeds–Shepp distance bounds the heuristic
   bool meet;         ///< grow a backward tree to meet near the goal
   int maxExpansions;
+  int meetExpansions = magic::kGuideMeetExpansions;
 };
 
-GuidePath search(ReducedSpace& space, const Search& how) {
+GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   const ReducedSystem& sys = space.system();
   const Scene& scene = sys.scene();
   const VecX start = toReducedVector(scene, scene.start);
@@ -198,6 +199,7 @@ GuidePath search(ReducedSpace& space, const Search& how) {
     tr.open.push({how.greed * heuristic(tr.root, tr.target), 0});
   }
   GuidePath out;
+  out.closestToGoal = (start.head<3>() - goal.head<3>()).norm();
   auto alive = [&](const Tree& tr, int i) {
     for (; i >= 0; i = tr.nodes[i].parent)
       if (tr.nodes[i].checked < 0) return false;
@@ -280,7 +282,12 @@ GuidePath search(ReducedSpace& space, const Search& how) {
     if (tr.best[k] < g - 1e-12) continue;  // its cell was reached more cheaply since
     if (!alive(tr, i)) continue;
     ++out.expansions;
-    if (nearGoal >= 0 && out.expansions - nearGoalAt > magic::kGuideMeetExpansions) break;
+    if (stop && out.expansions % 256 == 0 && stop()) {
+      out.stopped = true;
+      break;
+    }
+    if (t == 0) out.closestToGoal = std::min(out.closestToGoal, (q.head<3>() - goal.head<3>()).norm());
+    if (nearGoal >= 0 && out.expansions - nearGoalAt > how.meetExpansions) break;
     if (t == 0 && nearGoal < 0 && (q.head<3>() - goal.head<3>()).norm() < magic::kGuideNearGoal &&
         std::abs(wrapAngle(sys.yaw(q) - sys.yaw(goal))) < magic::kGuideNearGoal && verify(tr, i))
       nearGoal = i, nearGoalAt = out.expansions;
@@ -331,20 +338,30 @@ GuidePath search(ReducedSpace& space, const Search& how) {
 
 }  // namespace
 
-GuidePath findGuidePath(ReducedSpace& space) {
+GuidePath findGuidePath(ReducedSpace& space, const StopFn& stop, int scale) {
   const VecX goal = toReducedVector(space.system().scene(), space.system().scene().goal);
+  scale = std::max(1, scale);
   // The weighted coarse search's chain is taken when it reaches the goal; one that only comes near it may end
   // where the query can't join the goal, so then the plain coarse search runs, and the fine one after it, as
   // without the weighted search; its chain is the last resort.
-  GuidePath weighted = search(space, {1, magic::kGuideCoarseGreed, false, false, magic::kGuideCoarseExpansions});
-  if (weighted.found && weighted.configurations.back() == goal) return weighted;
-  GuidePath coarse = search(space, {1, 1.0, false, false, magic::kGuideCoarseExpansions});
-  coarse.expansions += weighted.expansions;
-  if (coarse.found) return coarse;
-  GuidePath fine = search(space, {magic::kGuideGentle, magic::kGuideGreed, true, true, magic::kGuideMaxExpansions});
-  fine.expansions += coarse.expansions;
-  if (fine.found || !weighted.found) return fine;
+  auto done = [&](GuidePath& g, const GuidePath& before) {
+    g.expansions += before.expansions;
+    g.closestToGoal = std::min(g.closestToGoal, before.closestToGoal);
+    g.stopped = g.stopped || before.stopped;
+    return g.stopped;
+  };
+  GuidePath weighted =
+      search(space, {1, magic::kGuideCoarseGreed, false, false, scale * magic::kGuideCoarseExpansions}, stop);
+  if ((weighted.found && weighted.configurations.back() == goal) || weighted.stopped) return weighted;
+  GuidePath coarse = search(space, {1, 1.0, false, false, scale * magic::kGuideCoarseExpansions}, stop);
+  if (done(coarse, weighted) || coarse.found) return coarse;
+  GuidePath fine = search(space,
+                          {magic::kGuideGentle, magic::kGuideGreed, true, true, scale * magic::kGuideMaxExpansions,
+                           scale * magic::kGuideMeetExpansions},
+                          stop);
+  if (done(fine, coarse) || fine.found || !weighted.found) return fine;
   weighted.expansions = fine.expansions;
+  weighted.closestToGoal = fine.closestToGoal;
   return weighted;
 }
 

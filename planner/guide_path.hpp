@@ -9,6 +9,7 @@
 // not the answer: the roadmap planner still builds and searches its roadmap from samples drawn around it.
 #include <vector>
 
+#include "planner/budget.hpp"
 #include "planner/reduced_space.hpp"
 
 namespace porter::planner {
@@ -45,9 +46,13 @@ struct GuidePath {
   bool found = false;
   std::vector<VecX> configurations;  ///< from the start to the goal (or near it), each step a valid local path
   int expansions = 0;
+  /// Metres from the goal of the object's position, at the nearest state the forward search reached.
+  double closestToGoal = 0;
+  bool stopped = false;  ///< stop() ended the search
 };
 
 /// Searches the lattice from the scene's start to its goal (or near it). Collision checks are counted by the space.
-GuidePath findGuidePath(ReducedSpace& space);
+/// stop is asked every few hundred expansions; scale multiplies every expansion budget (anytime rounds).
+GuidePath findGuidePath(ReducedSpace& space, const StopFn& stop = nullptr, int scale = 1);
 
 }  // namespace porter::planner

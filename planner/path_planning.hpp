@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "planner/budget.hpp"
 #include "planner/guide_path.hpp"
 #include "planner/path.hpp"
 #include "planner/planner.hpp"
@@ -17,6 +18,11 @@ namespace magic {
 constexpr double kAvoidRadius = 0.6;
 /// ...unless the place is this close (m) to the object's start or goal, which no path can avoid.
 constexpr double kAvoidKeepClear = 1.0;
+/// Anytime planning: each round after the first multiplies the roadmap's caps (nodes, query steps, failures)
+/// and the guide's lattice expansions by this.
+constexpr int kAnytimeGrowth = 2;
+/// Anytime rounds at most (the time limit normally ends them first).
+constexpr int kAnytimeMaxRounds = 12;
 }  // namespace magic
 
 struct PathPlanningOptions {
@@ -29,6 +35,13 @@ struct PathPlanningOptions {
   ConfigurationFilter configurationFilter;
   /// Metres between the points of a local path the filter is asked at (ReducedSpace::setFilterStep); 0: all.
   double filterStep = 0;
+  /// Seconds stage I may take: learning and the first query together, each later query (replanning) again.
+  /// While the query is not answered and time remains, learning goes on with growing caps (anytime).
+  /// 0: the scene's parameters.time_limit; < 0: no limit and no anytime rounds (the fixed caps alone).
+  double timeLimit = 0;
+  /// Shown the progress about every progressInterval seconds while stage I works (and once at the end).
+  ProgressObserver progress;
+  double progressInterval = 1.0;
   static PlannerOptions defaultPlannerOptions();
 };
 
@@ -36,6 +49,7 @@ struct PathPlanningTimes {
   double learn = 0, path = 0, trajectory = 0;  ///< seconds
   double guide = 0;        ///< seconds of learn (and of path, after a failure) spent on the lattice guide
   int guideExpansions = 0;  ///< lattice states the guide searches expanded
+  int anytimeRounds = 0;    ///< rounds of learning with larger caps after the first query failed
 };
 
 class PathPlanning {
@@ -82,6 +96,10 @@ public:
   const Roadmap& roadmap() const { return planner_->roadmap(); }
   const GuidePath& guide() const { return guide_; }
   std::uint64_t collisionChecks() const { return space_->collisionChecks(); }
+  /// The time limit in force (seconds; 0: none).
+  double timeLimit() const { return budget_.limit(); }
+  /// What stage I has done so far (what the progress observer is shown).
+  PlanningProgress progress() const;
 
 private:
   const Scene& scene_;
@@ -101,7 +119,16 @@ private:
   std::vector<Vec3> failures_;  // where tuning failed, in order
   std::vector<Vec3> avoided_;   // places of a repeated failure: no way through them
   bool changedSinceGuide_ = false;  // an edge removed or a place marked since the guide was last computed
-  bool reguide();
+  Budget budget_;
+  ProgressThrottle throttle_;
+  std::string phase_;
+  bool budgetFresh_ = false;  // learn() started the clock; the first query goes on with it
+  StopFn guarded(const StopFn& stop);
+  bool reguide(const StopFn& stop);
+  /// Anytime: another round of learning with larger caps (and a larger guide when it missed the goal).
+  void growRound(const VecX& goal, const StopFn& stop);
+  /// Why the query failed, with how far it got (components, the gap between start's and goal's).
+  std::string describeFailure(const std::string& queryReason, const StopFn& userStop) const;
 };
 
 }  // namespace porter::planner

@@ -6,13 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "planner/budget.hpp"
 #include "planner/roadmap.hpp"
 #include "planner/space.hpp"
 
 namespace porter::planner {
-
-/// Returns true when the caller wants the work to stop (cancel button, time budget).
-using StopFn = std::function<bool()>;
 
 struct PlannerOptions {
   /// Visibility PRM: stop learning after this many consecutive samples that added nothing; the fraction of the
@@ -27,6 +25,9 @@ struct PlannerOptions {
   int queryNeighbours = 12;     ///< nearest roadmap nodes tried when connecting a query configuration
   int maxQueryIterations = 20000;  ///< learning steps a query may add before it gives up
   int maxQueryNodes = 2000;        ///< nodes a query may add beyond maxNodes while it learns more
+  /// Seconds a query may take; 0: only the counts above bound it. Planners that have no counts of their own
+  /// (the OMPL plugin's) use it instead of their count budgets; Porter's own are kept learning by PathPlanning.
+  double timeLimit = 0;
 };
 
 struct PlannerStats {
@@ -52,6 +53,7 @@ public:
   virtual bool step() = 0;
 
   /// Learns until converged or stop() is true. progress(fraction in [0,1]) is called after each step.
+  /// Called again after setOptions raised maxFailures or maxNodes, it goes on from where it stopped.
   void learn(const StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
   /// Learning progress in [0, 1].
   virtual double progress() const;
@@ -67,6 +69,9 @@ public:
   void setRoadmap(Roadmap r) { roadmap_ = std::move(r); }
   const PlannerStats& stats() const { return stats_; }
   Space& space() { return space_; }
+  const PlannerOptions& options() const { return options_; }
+  /// Anytime planning: new caps (larger ones let learning and queries go on where they stopped).
+  void setOptions(const PlannerOptions& o) { options_ = o; }
 
 protected:
   /// Which ways the local paths between a and b are valid.

@@ -159,9 +159,12 @@ public:
     const std::uint64_t budget = magic::kChecksPerQueryIteration * std::max(1, options_.maxQueryIterations);
     const std::uint64_t sampleBudget = magic::kSamplesPerQueryIteration * std::max(1, options_.maxQueryIterations);
     bool outOfBudget = false, outOfSamples = false;
+    // With a time limit the planner runs until the caller's stop says the time is up (anytime, like Porter's
+    // own); the count budgets bound it only when no time limit is given.
+    const bool counted = options_.timeLimit <= 0;
     const ob::PlannerTerminationCondition ptc([&] {
-      if (space_.collisionChecks() - c0 > budget) outOfBudget = true;
-      if (adapter.samplesDrawn() > sampleBudget) outOfSamples = true;
+      if (counted && space_.collisionChecks() - c0 > budget) outOfBudget = true;
+      if (counted && adapter.samplesDrawn() > sampleBudget) outOfSamples = true;
       return outOfBudget || outOfSamples || (stop && stop());
     });
     const ob::PlannerStatus status = p->solve(ptc);
