@@ -64,6 +64,9 @@ BodyWorld::BodyWorld(const Scene& scene, CollisionWorld* environment)
           world_->ignorePair(gs[a], gs[b]);
     std::vector<std::vector<int>> chains(3);
     for (int b = 0; b < m.numBodies(); ++b) chains[static_cast<int>(m.joint(b).group)].push_back(b);
+    std::vector<int> upper = chains[static_cast<int>(Chain::Adaptability)];
+    upper.insert(upper.end(), chains[static_cast<int>(Chain::Grasp)].begin(), chains[static_cast<int>(Chain::Grasp)].end());
+    upperBodies_.push_back(std::move(upper));
     chainBodies_.push_back(std::move(chains));
     allBodies_.emplace_back(m.numBodies());
     for (int b = 0; b < m.numBodies(); ++b) allBodies_.back()[b] = b;
@@ -197,7 +200,12 @@ const std::vector<int>& BodyWorld::chainBodies(int c, Chain chain) const {
   return chainBodies_[c][static_cast<int>(chain)];
 }
 
-bool BodyWorld::chainCollides(int c, Chain chain) { return bodiesCollide(c, chainBodies(c, chain)); }
+bool BodyWorld::chainCollides(int c, Chain chain) {
+  // The legs and pelvis against the character's own spine or arms: the other chain is the one to tune (an elbow
+  // swung into the hip), since locomotion is never tuned and a path changed for it would carry the same arms.
+  if (chain == Chain::Locomotion) return bodiesCollide(c, chainBodies(c, chain), upperBodies_[c]);
+  return bodiesCollide(c, chainBodies(c, chain));
+}
 
 bool BodyWorld::bodiesCollide(int c, const std::vector<int>& bodies, const std::vector<int>& except) {
   if (bodies.empty()) return false;

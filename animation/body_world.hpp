@@ -85,6 +85,7 @@ private:
   std::unique_ptr<CollisionWorld> world_;
   std::vector<std::vector<GroupId>> groups_;
   std::vector<std::vector<std::vector<int>>> chainBodies_;  // [c][chain][i]
+  std::vector<std::vector<int>> upperBodies_;                // [c]: the spine's and the arms' bodies
   std::vector<std::vector<int>> allBodies_;                 // [c]: 0 .. numBodies - 1
   std::vector<GroupId> everything_;
   GroupId object_ = -1;

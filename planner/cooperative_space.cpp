@@ -38,6 +38,7 @@ CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
     const Vec3 b = sys.base(start, c);
     const Vec3 local = obj.inverse() * Vec3(b.x(), b.y(), 0);
     carriers_[c].relative = Vec3(local.x(), local.y(), wrapAngle(b.z() - yawOfPose(obj)));
+    carriers_[c].headingTolerance = sys.isMannequin(c) ? magic::kWalkerHeadingTolerance : magic::kHeadingTolerance;
   }
   // Heights at which the object keeps every grasp within reach (tight for horizontal objects; a tilted one can
   // raise or lower a grasp by up to the grasp offset's length, so its object may sit that much lower or higher).
@@ -70,7 +71,7 @@ CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
 
 bool CooperativeSpace::carrierOk(const Vec3& b, int c, const Pose& object, double objectYaw) const {
   const double heading = wrapAngle(b.z() - objectYaw);
-  if (std::abs(wrapAngle(heading - carriers_[c].relative.z())) > magic::kHeadingTolerance) return false;
+  if (std::abs(wrapAngle(heading - carriers_[c].relative.z())) > carriers_[c].headingTolerance) return false;
   const double cs = std::cos(b.z()), sn = std::sin(b.z());
   for (const Hold& h : carriers_[c].holds) {
     // checkShell (core/scene_check) without its pose inverse and acos: the grasp in the base's frame, then the

@@ -15,6 +15,9 @@ namespace magic {
 /// A character's heading may differ from its heading relative to the object at the start by at most this
 /// (radians): it keeps facing its grasps the way the user set it up, so the arms' IK keeps its branch.
 constexpr double kHeadingTolerance = 0.9;
+/// The same for a mannequin: its hands hold the object where the grasps put them, so a walker turned further
+/// than this against the object swings an arm across its own hips (three abreast at a turn, every seed).
+constexpr double kWalkerHeadingTolerance = 0.5;
 /// Samples turn a base by at most this from its start heading relative to the object (radians); the tolerance
 /// above leaves the local paths room to curve.
 constexpr double kHeadingJitter = 0.25;
@@ -61,6 +64,8 @@ public:
   /// Range of object heights for which every grasp can be within its shell (horizontal objects).
   double objectZMin() const { return zMin_; }
   double objectZMax() const { return zMax_; }
+  /// How far character c's heading relative to the object may stray from the start's (radians).
+  double headingTolerance(int c) const { return carriers_[c].headingTolerance; }
 
 private:
   struct Hold {
@@ -75,6 +80,7 @@ private:
   struct Carrier {
     std::vector<Hold> holds;
     Vec3 relative;   ///< base in the object's frame at the start: (x, y, heading - object yaw)
+    double headingTolerance = magic::kHeadingTolerance;
   };
   bool sampleBase(Rng& rng, const VecX& q, int c, Vec3& base) const;
   bool placeBases(Rng& rng, VecX& q) const;

@@ -131,7 +131,7 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   // turns so that its own step is a circular arc (its heading follows its motion, like a trailer or a steered
   // wheel; two nonholonomic bodies on different axles can't turn rigidly), or halfway to that, or back to its
   // placement at the start. Headings stay within the cooperative space's tolerance of the start's.
-  const double headingLimit = 0.9 * magic::kHeadingTolerance;
+
   auto candidates = [&](const VecX& q, const Vec3& o, double z) {
     const std::vector<Vec3> now = relativePlacement(sys, q);
     std::vector<VecX> out{placed(o.x(), o.y(), z, o.z(), now)};
@@ -147,6 +147,7 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
       double dirAngle = std::atan2(chord.y(), chord.x());
       if (!sys.isMannequin(c) && std::cos(dirAngle - b0.z()) < 0) dirAngle += kPi;  // a robot may back up
       const double heading = wrapAngle(2 * dirAngle - b0.z());  // chord along the mean heading: an arc
+      const double headingLimit = 0.9 * space.cooperative().headingTolerance(c);
       const double d = std::clamp(wrapAngle(heading - o.z() - rel[c].z()), -headingLimit, headingLimit);
       tracking[c].z() = wrapAngle(rel[c].z() + d);
     }
