@@ -14,9 +14,11 @@ add_executable(porter
   plugins_command.cpp
   import_ompl_command.cpp
   verify_command.cpp
+  generate_command.cpp
+  bench_family.cpp
   options.cpp
 )
-target_link_libraries(porter PRIVATE porter_animation porter_plugins porter_verify)
+target_link_libraries(porter PRIVATE porter_animation porter_plugins porter_verify porter_generators)
 target_compile_definitions(porter PRIVATE PORTER_VERSION="${PROJECT_VERSION}")
 
 # Regenerates data/scenes/*.json from core/scene_builder.

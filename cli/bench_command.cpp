@@ -135,6 +135,7 @@ nlohmann::json rowJson(const Row& r) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& args) {
+  if (std::find(args.begin(), args.end(), "--family") != args.end()) return runFamilyBench(args, 0);
   Options o(args, "porter bench [SCENES...] [--runs N] [--planner NAME]... [--json FILE]");
   const long runs = o.integer("--runs", 10);
   std::vector<std::string> planners = o.values("--planner");

@@ -19,9 +19,15 @@ void usage(std::ostream& out) {
          "  plan SCENE [options]    plan the scene: --stage plan, --seed N, --planner NAME, --roadmap FILE,\n"
          "                          --out DIR, --fps F; writes DIR/report.json and DIR/path.json\n"
          "  bench [SCENES...]       time the stages: --runs N, --planner NAME (repeatable), --json FILE\n"
+         "  bench --family NAME --count N [--seed S] [--json FILE]\n"
+         "                          N generated scenes (seeds S..S+N-1) through plan, animate, tune and verify:\n"
+         "                          success rates, stage I and total times, collision checks, failures\n"
          "  verify FILE.glb|DIR     check an exported animation frame by frame (intersections, grasp closure):\n"
          "                          --tolerance M (0.001), --json FILE; exit 5 when not clean\n"
          "  plugins [--json]        the plugins loaded (planners, steering methods, character formats), from where\n"
+         "  generate FAMILY --seed N --out SCENE.json\n"
+         "                          a generated scene: corridor, aisle, room (AWS small-house meshes) or court;\n"
+         "                          valid at start and goal, with the margin its group fits every passage by\n"
          "  import-ompl PROBLEM.cfg --out SCENE.json\n"
          "                          an OMPL.app rigid-body problem as a scene (robot mesh as the object)\n"
          "  version                 print the version\n"
@@ -46,6 +52,7 @@ int main(int argc, char** argv) {
     porter::plugins::loadPlugins();  // plugin planners and character formats for every command; never fatal
     if (cmd == "plugins") return porter::cli::runPlugins(args);
     if (cmd == "import-ompl") return porter::cli::runImportOmpl(args);
+    if (cmd == "generate") return porter::cli::runGenerate(args);
     if (cmd == "info") return porter::cli::runInfo(args);
     if (cmd == "plan") return porter::cli::runPlan(args);
     if (cmd == "bench") return porter::cli::runBench(args);
