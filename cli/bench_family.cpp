@@ -76,7 +76,7 @@ SceneRun runOne(const std::string& family, std::uint64_t seed, double timeLimit,
   r.total = since(t0);
   const auto& attempts = pipe.attempts();
   r.planned = !attempts.empty() && attempts.front().rfind("no path", 0) != 0;
-  r.stageOne = pipe.times().learn + pipe.times().path;
+  r.stageOne = pipe.planning().times().learn + pipe.planning().times().path;  // the last query, failed or not
   r.checks = pipe.planning().collisionChecks();
   if (!r.tuned) {
     r.reason = (r.planned ? "" : "stage I: ") + pipe.reason();

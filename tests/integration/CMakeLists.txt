@@ -4,6 +4,7 @@ add_executable(porter_integration_tests
   test_cli_info.cpp
   test_cli_plan.cpp
   test_cli_verify.cpp
+  test_cli_generate.cpp
   test_stage_plan.cpp
   test_pipeline.cpp
   test_grasp_closure.cpp

@@ -58,3 +58,10 @@ add_executable(porter_unit_verify
 target_link_libraries(porter_unit_verify PRIVATE porter_verify porter_animation GTest::gtest_main)
 target_compile_definitions(porter_unit_verify PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
 gtest_discover_tests(porter_unit_verify DISCOVERY_MODE PRE_TEST)
+
+# The generated scene families (tools/scene_families).
+add_executable(porter_unit_generators
+  test_scene_families.cpp
+)
+target_link_libraries(porter_unit_generators PRIVATE porter_generators GTest::gtest_main)
+gtest_discover_tests(porter_unit_generators DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,157 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "core/scene_check.hpp"
+#include "core/scene_json.hpp"
+#include "tools/scene_families/scene_families.hpp"
+
+using namespace porter;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::uint64_t kSeeds[] = {1, 2, 3};
+
+bool skipRoom(const std::string& family) { return family == "room" && !generators::houseMeshesPresent(); }
+
+/// The group's footprint in the object frame, measured on a loaded scene at its start: the object's tessellation
+/// and every locomotion bound (as the planner places them).
+Vec2 footprintSize(const Scene& s) {
+  Vec2 lo(1e9, 1e9), hi(-1e9, -1e9);
+  auto add = [&](const Vec3& p) {
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  };
+  const auto [a, b] = s.object.mesh->bounds();
+  add(a), add(b);
+  const Pose inv = objectPose(s.start.object).inverse();
+  for (std::size_t i = 0; i < s.characters.size(); ++i) {
+    const Vec3 he = s.characters[i].character->locomotionBound.halfExtents;
+    for (int sx : {-1, 1})
+      for (int sy : {-1, 1}) add(inv * (basePose(s.start.bases[i]) * Vec3(sx * he.x(), sy * he.y(), s.start.object.position.z())));
+  }
+  return hi - lo;
+}
+
+std::string twoDecimals(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+}  // namespace
+
+class SceneFamily : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SceneFamily, SameSeedSameBytesAndAValidFeasibleScene) {
+  const std::string family = GetParam();
+  if (skipRoom(family)) GTEST_SKIP() << "no AWS small-house meshes at " << generators::houseMeshDir();
+  for (std::uint64_t seed : kSeeds) {
+    SCOPED_TRACE(family + " seed " + std::to_string(seed));
+    const generators::GeneratedScene a = generators::generateScene(family, seed);
+    const generators::GeneratedScene b = generators::generateScene(family, seed);
+    const std::string text = sceneToText(a.scene);
+    EXPECT_EQ(text, sceneToText(b.scene));
+
+    // The file as written loads, and its start and goal are valid.
+    Scene s = parseScene(text, (fs::temp_directory_path() / (family + ".json")).string());
+    EXPECT_EQ(s.name, family + "_" + std::to_string(seed));
+    auto world = makeCollisionWorld(s);
+    for (const SceneConfig* c : {&s.start, &s.goal}) {
+      const std::vector<std::string> why = checkConfiguration(s, *c, *world);
+      EXPECT_TRUE(why.empty()) << (why.empty() ? "" : why.front());
+    }
+    EXPECT_GE(s.characters.size(), 1u);
+    EXPECT_LE(s.characters.size(), 4u);
+
+    // It states its margins, each positive, the smallest one in the description.
+    ASSERT_FALSE(a.passages.empty());
+    for (const generators::Passage& p : a.passages) EXPECT_GT(p.margin(), 0) << p.what;
+    EXPECT_NE(s.description.find("smallest margin " + twoDecimals(a.margin()) + " m"), std::string::npos)
+        << s.description;
+    // The footprint those margins are computed for is the group's, as loaded.
+    const Vec2 size = footprintSize(s);
+    EXPECT_NEAR(size.x(), a.groupLength, 1e-6);
+    EXPECT_NEAR(size.y(), a.groupWidth, 1e-6);
+  }
+}
+
+TEST_P(SceneFamily, SeedsGiveDifferentScenes) {
+  const std::string family = GetParam();
+  if (skipRoom(family)) GTEST_SKIP() << "no AWS small-house meshes";
+  EXPECT_NE(sceneToText(generators::generateScene(family, 4).scene),
+            sceneToText(generators::generateScene(family, 5).scene));
+}
+
+INSTANTIATE_TEST_SUITE_P(All, SceneFamily, ::testing::Values("corridor", "aisle", "room", "court"));
+
+// The doors of a corridor, measured on their geometry: the gap between the full-height pieces of each door wall is
+// the stated clear width, 0.9-1.2 m, and wider than the group.
+TEST(CorridorFamily, DoorsAreAsStatedAndWiderThanTheGroup) {
+  for (std::uint64_t seed : {1, 2, 3, 4, 5, 6}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const generators::GeneratedScene g = generators::generateScene("corridor", seed);
+    int doors = 0;
+    for (const EnvironmentItem& it : g.scene.environment) {
+      if (it.name.rfind("door_", 0) != 0) continue;
+      std::vector<std::pair<double, double>> spans;  // y extents of what stands on the floor
+      for (const Primitive& p : it.shapes) {
+        const Vec3 c = p.offset.translation();
+        if (c.z() - p.halfExtents.z() > 0.01) continue;  // the lintel
+        spans.emplace_back(c.y() - p.halfExtents.y(), c.y() + p.halfExtents.y());
+      }
+      std::sort(spans.begin(), spans.end());
+      double gap = 0, reach = spans.front().second;
+      for (const auto& [lo, hi] : spans) {
+        gap = std::max(gap, lo - reach);
+        reach = std::max(reach, hi);
+      }
+      const std::string name = "door " + it.name.substr(5);
+      const auto p = std::find_if(g.passages.begin(), g.passages.end(), [&](const auto& q) { return q.what == name; });
+      ASSERT_NE(p, g.passages.end()) << name;
+      EXPECT_NEAR(gap, p->clear, 1e-9) << name;
+      EXPECT_GE(gap, 0.9 - 1e-9);
+      EXPECT_LE(gap, 1.2 + 1e-9);
+      EXPECT_GT(gap, g.groupWidth);
+      ++doors;
+    }
+    EXPECT_GE(doors, 1);
+    EXPECT_LE(doors, 3);
+  }
+}
+
+TEST(SceneFamilies, UnknownFamilyIsRefusedWithTheKnownOnes) {
+  try {
+    generators::generateScene("cathedral", 1);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("unknown scene family 'cathedral'"), std::string::npos) << m;
+    EXPECT_NE(m.find("corridor, aisle, room, court"), std::string::npos) << m;
+  }
+}
+
+TEST(SceneFamilies, WritesAtomicallyAndRefusesAMissingFolder) {
+  const fs::path dir = fs::temp_directory_path() / ("porter_families_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const generators::GeneratedScene g = generators::generateScene("court", 2);
+  const std::string path = (dir / "court.json").string();
+  generators::writeSceneAtomically(g.scene, path);
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), sceneToText(g.scene));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary left
+  EXPECT_THROW(generators::writeSceneAtomically(g.scene, (dir / "no" / "such.json").string()), Error);
+  fs::remove_all(dir);
+}
