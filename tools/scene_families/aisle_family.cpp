@@ -47,7 +47,7 @@ std::vector<Primitive> rackRun(Rng& rng, double length, double depth, double hei
 
 GeneratedScene generateAisle(Rng& rng) {
   GroupLimits lim;
-  lim.maxWidth = 2.6;
+  lim.maxWidth = 3.0;
   const Group g = drawGroup(rng, lim);
   const double w = g.width(), L = g.length();
   const int aisles = rng.uniformInt(2, 3), crosses = rng.uniformInt(1, 2);

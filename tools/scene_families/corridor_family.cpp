@@ -146,12 +146,15 @@ GeneratedScene generateCorridor(Rng& rng) {
     out.layout = g.layout;
     out.groupWidth = w;
     out.groupLength = L;
-    char what[160];
+    char what[200];
     double dmin = kInf, dmax = 0;
     for (const Door& dr : doorList) dmin = std::min(dmin, dr.width), dmax = std::max(dmax, dr.width);
-    std::snprintf(what, sizeof what, "a corridor %.2f-%.2f m wide with %d turn%s and %zu door%s %.2f-%.2f m wide",
+    char doorsText[64];
+    if (doorList.size() == 1) std::snprintf(doorsText, sizeof doorsText, "a door %.2f m wide", dmin);
+    else std::snprintf(doorsText, sizeof doorsText, "%zu doors %.2f-%.2f m wide", doorList.size(), dmin, dmax);
+    std::snprintf(what, sizeof what, "a corridor %.2f-%.2f m wide with %d turn%s and %s",
                   *std::min_element(width.begin(), width.end()), *std::max_element(width.begin(), width.end()), turns,
-                  turns > 1 ? "s" : "", doorList.size(), doorList.size() > 1 ? "s" : "", dmin, dmax);
+                  turns > 1 ? "s" : "", doorsText);
     s.description = what;
     return out;
   }
