@@ -79,7 +79,10 @@ SceneRun runOne(const std::string& family, std::uint64_t seed, double timeLimit,
   r.stageOne = pipe.planning().times().learn + pipe.planning().times().path;  // the last query, failed or not
   r.checks = pipe.planning().collisionChecks();
   if (!r.tuned) {
-    r.reason = (r.planned ? "" : "stage I: ") + pipe.reason();
+    // The first attempt says where it went wrong; a replanning that ended without a path says so after it.
+    r.reason = r.planned ? attempts.front() : "stage I: " + pipe.reason();
+    if (r.planned && attempts.size() > 1) r.reason += "; then, after " + std::to_string(attempts.size() - 1) +
+                                                     " replanning attempt(s): " + pipe.reason();
     return r;
   }
   const std::string glb = tmp + "/" + family + "_" + std::to_string(seed) + ".glb";
@@ -143,9 +146,10 @@ int runFamilyBench(const std::vector<std::string>& args, double timeLimit) {
   std::filesystem::remove_all(tmp);
 
   int generated = 0, planned = 0, tuned = 0, clean = 0;
-  std::vector<double> stageOne, total, checks;
+  std::vector<double> stageOne, total, checks, stageOnePlanned;
   for (const SceneRun& r : runs) {
     generated += r.generated, planned += r.planned, tuned += r.tuned, clean += r.clean;
+    if (r.planned) stageOnePlanned.push_back(r.stageOne);
     if (!r.generated) continue;
     stageOne.push_back(r.stageOne);
     total.push_back(r.total);
@@ -162,7 +166,9 @@ int runFamilyBench(const std::vector<std::string>& args, double timeLimit) {
             << "stage I (learn + path) median " << ms(median(stageOne)) << " ms, p90 " << ms(percentile(stageOne, 0.9))
             << " ms; total (all stages, replanning included) median " << ms(median(total)) << " ms, p90 "
             << ms(percentile(total, 0.9)) << " ms; collision checks median " << std::fixed << std::setprecision(0)
-            << median(checks) << " (over the " << generated << " generated scenes, failures included)\n";
+            << median(checks) << " (over the " << generated << " generated scenes, failures included); stage I of the "
+            << planned << " planned scenes median " << ms(median(stageOnePlanned)) << " ms, p90 "
+            << ms(percentile(stageOnePlanned, 0.9)) << " ms\n";
   bool anyFailure = false;
   for (const SceneRun& r : runs)
     if (!r.clean) {
@@ -184,6 +190,7 @@ int runFamilyBench(const std::vector<std::string>& args, double timeLimit) {
     j["stage_one_s"] = {{"median", median(stageOne)}, {"p90", percentile(stageOne, 0.9)}};
     j["total_s"] = {{"median", median(total)}, {"p90", percentile(total, 0.9)}};
     j["collision_checks_median"] = median(checks);
+    j["stage_one_planned_s"] = {{"median", median(stageOnePlanned)}, {"p90", percentile(stageOnePlanned, 0.9)}};
     auto& list = j["scenes"] = nlohmann::json::array();
     for (const SceneRun& r : runs)
       list.push_back({{"seed", r.seed}, {"layout", r.layout}, {"carriers", r.carriers}, {"margin_m", r.margin},
