@@ -34,6 +34,7 @@ struct SceneRun {
   bool generated = false, planned = false, tuned = false, clean = false;
   double stageOne = 0, total = 0, verifySeconds = 0;
   std::uint64_t checks = 0;
+  int retries = 0;
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -78,6 +79,7 @@ SceneRun runOne(const std::string& family, std::uint64_t seed, double timeLimit,
   r.planned = !attempts.empty() && attempts.front().rfind("no path", 0) != 0;
   r.stageOne = pipe.planning().times().learn + pipe.planning().times().path;  // the last query, failed or not
   r.checks = pipe.planning().collisionChecks();
+  r.retries = pipe.retries();
   if (!r.tuned) {
     // The first attempt says where it went wrong; a replanning that ended without a path says so after it.
     r.reason = r.planned ? attempts.front() : "stage I: " + pipe.reason();
@@ -146,10 +148,10 @@ int runFamilyBench(const std::vector<std::string>& args, double timeLimit) {
   std::filesystem::remove_all(tmp);
 
   int generated = 0, planned = 0, tuned = 0, clean = 0;
-  std::vector<double> stageOne, total, checks, stageOnePlanned;
+  std::vector<double> stageOne, total, checks, firstTry;
   for (const SceneRun& r : runs) {
     generated += r.generated, planned += r.planned, tuned += r.tuned, clean += r.clean;
-    if (r.planned) stageOnePlanned.push_back(r.stageOne);
+    if (r.tuned && r.retries == 0) firstTry.push_back(r.stageOne);  // one query: exactly its stage I
     if (!r.generated) continue;
     stageOne.push_back(r.stageOne);
     total.push_back(r.total);
@@ -166,9 +168,9 @@ int runFamilyBench(const std::vector<std::string>& args, double timeLimit) {
             << "stage I (learn + path) median " << ms(median(stageOne)) << " ms, p90 " << ms(percentile(stageOne, 0.9))
             << " ms; total (all stages, replanning included) median " << ms(median(total)) << " ms, p90 "
             << ms(percentile(total, 0.9)) << " ms; collision checks median " << std::fixed << std::setprecision(0)
-            << median(checks) << " (over the " << generated << " generated scenes, failures included); stage I of the "
-            << planned << " planned scenes median " << ms(median(stageOnePlanned)) << " ms, p90 "
-            << ms(percentile(stageOnePlanned, 0.9)) << " ms\n";
+            << median(checks) << " (over the " << generated << " generated scenes, failures included; stage I is "
+            << "learning and the last query)\nstage I of the " << firstTry.size() << " scenes tuned without replanning: "
+            << "median " << ms(median(firstTry)) << " ms, p90 " << ms(percentile(firstTry, 0.9)) << " ms\n";
   bool anyFailure = false;
   for (const SceneRun& r : runs)
     if (!r.clean) {
@@ -190,13 +192,13 @@ int runFamilyBench(const std::vector<std::string>& args, double timeLimit) {
     j["stage_one_s"] = {{"median", median(stageOne)}, {"p90", percentile(stageOne, 0.9)}};
     j["total_s"] = {{"median", median(total)}, {"p90", percentile(total, 0.9)}};
     j["collision_checks_median"] = median(checks);
-    j["stage_one_planned_s"] = {{"median", median(stageOnePlanned)}, {"p90", percentile(stageOnePlanned, 0.9)}};
+    j["stage_one_first_try_s"] = {{"median", median(firstTry)}, {"p90", percentile(firstTry, 0.9)}, {"scenes", firstTry.size()}};
     auto& list = j["scenes"] = nlohmann::json::array();
     for (const SceneRun& r : runs)
       list.push_back({{"seed", r.seed}, {"layout", r.layout}, {"carriers", r.carriers}, {"margin_m", r.margin},
                       {"generated", r.generated}, {"planned", r.planned}, {"tuned", r.tuned}, {"verify_clean", r.clean},
                       {"stage_one_s", r.stageOne}, {"total_s", r.total}, {"verify_s", r.verifySeconds},
-                      {"collision_checks", r.checks}, {"reason", r.reason}});
+                      {"collision_checks", r.checks}, {"retries", r.retries}, {"reason", r.reason}});
     std::ofstream out(jsonOut);
     if (!out) throw Error(jsonOut, "", "cannot write the JSON report");
     out << j.dump(1) << "\n";
