@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/scene_check.hpp"
 #include "core/scene_json.hpp"
+#include "tools/scene_families/family_common.hpp"
 #include "tools/scene_families/scene_families.hpp"
 
 using namespace porter;
@@ -154,4 +155,15 @@ TEST(SceneFamilies, WritesAtomicallyAndRefusesAMissingFolder) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary left
   EXPECT_THROW(generators::writeSceneAtomically(g.scene, (dir / "no" / "such.json").string()), Error);
   fs::remove_all(dir);
+}
+
+// The turning bound against the closed form for a rod (w = 0): (a^(2/3) + b^(2/3))^(3/2).
+TEST(SceneFamilies, LongestTurningIsTheLadderBound) {
+  for (const auto& [a, b] : {std::pair{1.0, 1.0}, std::pair{1.0, 2.0}, std::pair{2.5, 1.2}}) {
+    const double rod = std::pow(std::pow(a, 2.0 / 3) + std::pow(b, 2.0 / 3), 1.5);
+    EXPECT_NEAR(generators::longestTurning(a, b, 0), rod, 1e-6) << a << " " << b;
+    EXPECT_LT(generators::longestTurning(a, b, 0.5), rod);
+    EXPECT_GT(generators::longestTurning(a, b, 0.5), 0);
+  }
+  EXPECT_EQ(generators::longestTurning(1.0, 2.0, 1.0), 0);  // as wide as the narrower corridor: no turn
 }
