@@ -136,6 +136,7 @@ nlohmann::json rowJson(const Row& r) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& args) {
+  if (std::find(args.begin(), args.end(), "--family") != args.end()) return runFamilyBench(args);
   Options o(args, "porter bench [SCENES...] [--runs N] [--planner NAME]... [--time-limit SECONDS] [--json FILE] [--quiet]",
             "Runs every stage on each scene (names of data/scenes/ or scene files; default: the five shipped\n"
             "ones) with seeds 1..N, at the scene's frame rate and at twice it, and prints the paper's timing\n"
@@ -145,7 +146,10 @@ int runBench(const std::vector<std::string>& args) {
             "  --planner NAME         a planner to compare (repeatable; default visprm)\n"
             "  --time-limit SECONDS   stage I's budget per run, for every planner (default: each scene's)\n"
             "  --json FILE            the figures as JSON (default bench.json)\n"
-            "  --quiet                no progress lines on stderr\n");
+            "  --quiet                no progress lines on stderr\n"
+            "\n"
+            "porter bench --family NAME --count N [--seed S] [--time-limit SECONDS] [--json FILE] [--quiet]\n"
+            "runs N generated scenes of a family (porter generate) through every stage and porter verify.\n");
   const long runs = o.integer("--runs", 10);
   std::vector<std::string> planners = o.values("--planner");
   const std::string jsonOut = o.value("--json", "bench.json");
