@@ -18,8 +18,8 @@ namespace magic {
 /// Porter's reduced system keeps a free object's roll and pitch within this (radians; planner/reduced_system.hpp's
 /// kFreeObjectTilt): a problem whose start or goal tilts more is imported with a warning.
 constexpr double kTiltBound = 0.6;
-/// Porter samples a carried object's height between 0 and this when no character holds it (metres).
-constexpr double kFreeHeight = 2.5;
+/// An SE(2) problem's object keeps the start's height within this (Porter's bounds need a volume).
+constexpr double kPlanarHeightSlack = 1e-6;
 }  // namespace magic
 
 namespace {
@@ -189,21 +189,12 @@ nlohmann::json omplProblemToScene(const OmplProblem& p, const std::string& scene
     const fs::path r = fs::relative(fs::absolute(f), dir, ec);
     return ec || r.empty() ? fs::absolute(f).string() : r.string();
   };
-  // Porter's object heights start at 0: the problem is lifted so that its lowest point of interest is there.
-  double lowest = std::min(p.start.translation().z(), p.goal.translation().z());
-  if (p.hasVolume && p.is3D) lowest = std::min(lowest, p.volumeMin.z());
-  const double lift = p.is3D ? std::max(0.0, -lowest) : 0.0;
-  if (lift > 0) warnings.push_back("lifted by " + std::to_string(lift) + " in z (Porter's heights start at 0)");
-
   auto config = [&](const Pose& pose, const char* which) {
-    const Vec3 t = pose.translation() + Vec3(0, 0, lift);
+    const Vec3 t = pose.translation();
     const Vec3 rpy = matrixToRpy(pose.linear());
     if (p.is3D && (std::abs(rpy.x()) > magic::kTiltBound || std::abs(rpy.y()) > magic::kTiltBound))
       warnings.push_back(std::string(which) + " tilts beyond Porter's ±" + std::to_string(magic::kTiltBound) +
                          " rad roll/pitch bound for a free object: the planners will refuse it");
-    if (t.z() > magic::kFreeHeight)
-      warnings.push_back(std::string(which) + " is higher than the " + std::to_string(magic::kFreeHeight) +
-                         " m Porter samples an uncarried object up to");
     json o = {{"xyz", {t.x(), t.y(), t.z()}}, {"yaw", rpy.z()}};
     if (p.is3D) o["roll"] = rpy.x(), o["pitch"] = rpy.y();
     return json{{"object", o}, {"characters", json::object()}};
@@ -214,12 +205,18 @@ nlohmann::json omplProblemToScene(const OmplProblem& p, const std::string& scene
   scene["name"] = p.name;
   std::string desc = "Imported from the OMPL.app " + std::string(p.is3D ? "SE(3)" : "SE(2)") + " problem " +
                      fs::path(p.file).filename().string() + ": the robot mesh is the carried object, no characters.";
+  // OMPL's numbers as they are: its volume bounds the object (an uncarried object moves within the scene's
+  // bounds, at any scale); an SE(2) robot keeps the start's height.
   if (p.hasVolume) {
-    std::ostringstream v;
-    v << " OMPL volume [" << p.volumeMin.transpose() << "] to [" << p.volumeMax.transpose()
-      << "]; Porter bounds positions by the world mesh's box instead.";
-    desc += v.str();
-    warnings.push_back("the volume bounds are not kept: Porter bounds positions by the world mesh's bounding box");
+    Vec3 lo = p.volumeMin, hi = p.volumeMax;
+    if (!p.is3D) {
+      const double z = p.start.translation().z();
+      lo.z() = z - magic::kPlanarHeightSlack;
+      hi.z() = z + magic::kPlanarHeightSlack;
+    }
+    scene["bounds"] = {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}};
+  } else {
+    warnings.push_back("no volume given: positions are bounded by the world mesh's bounding box");
   }
   scene["description"] = desc;
   // OMPL.app takes Assimp's coordinates as they come (Y up for COLLADA and glTF, the raw numbers of OBJ), where
@@ -233,7 +230,6 @@ nlohmann::json omplProblemToScene(const OmplProblem& p, const std::string& scene
     return j;
   };
   json world = {{"name", "world"}, {"shapes", json::array({meshShape(p.world)})}};
-  if (lift > 0) world["xyz"] = {0.0, 0.0, lift};
   scene["environment"] = json::array({world});
   scene["characters"] = json::array();
   json object = {{"name", "robot"}, {"shapes", json::array({meshShape(p.robot)})},
@@ -241,8 +237,9 @@ nlohmann::json omplProblemToScene(const OmplProblem& p, const std::string& scene
   // SE(2): the robot keeps upright (Porter's horizontal object), but its height stays free.
   if (!p.is3D) {
     object["constraints"] = {{"keep_horizontal", true}};
-    warnings.push_back("SE(2) problem: Porter's horizontal object also moves in z, so obstacles lower than " +
-                       std::to_string(magic::kFreeHeight) + " m can be passed over");
+    if (!p.hasVolume)
+      warnings.push_back("SE(2) problem without a volume: Porter's horizontal object also moves in z within the "
+                         "world mesh's box");
   }
   scene["object"] = object;
   scene["start"] = config(p.start, "start");

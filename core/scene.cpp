@@ -705,6 +705,12 @@ std::string compareScenes(const Scene& a, const Scene& b, double tol) {
   }
   c.config("/start", a.start, b.start);
   c.config("/goal", a.goal, b.goal);
+  if (c.diff.empty() && a.bounds.set != b.bounds.set) c.diff = "/bounds: given in one scene only";
+  if (a.bounds.set && b.bounds.set)
+    for (int i = 0; i < 3; ++i) {
+      c.num("/bounds/min/" + std::to_string(i), a.bounds.min[i], b.bounds.min[i]);
+      c.num("/bounds/max/" + std::to_string(i), a.bounds.max[i], b.bounds.max[i]);
+    }
   const PlanningParameters &p = a.parameters, &q = b.parameters;
   c.str("/parameters/planner", p.planner, q.planner);
   c.num("/parameters/v_max", p.vMax, q.vMax);

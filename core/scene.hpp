@@ -127,6 +127,13 @@ struct PlanningParameters {
   static constexpr double kDefaultTimeLimit = 60;
 };
 
+/// The volume positions are drawn in: the object's xyz and every base's xy (metres). Unset: the environment's
+/// bounding box (a carried object's height is then the arms' to bound).
+struct SceneBounds {
+  bool set = false;
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+};
+
 struct Scene {
   std::string name;
   std::string description;
@@ -136,6 +143,7 @@ struct Scene {
   std::vector<CharacterInstance> characters;
   SceneConfig start, goal;
   PlanningParameters parameters;
+  SceneBounds bounds;
 };
 
 /// Tessellation of a primitive in its owner's frame (offset and copies applied). Mesh files are resolved against

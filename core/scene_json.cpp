@@ -199,7 +199,7 @@ Scene readScene(const json& doc, const std::string& file) {
   const JsonNode root(doc, file);
   root.requireObject();
   onlyKeys(root, {"format", "version", "name", "description", "environment", "object", "characters", "start", "goal",
-                  "parameters"});
+                  "parameters", "bounds"});
   if (root.has("format") && root["format"].string() != kFormat)
     root["format"].fail(std::string("\"") + kFormat + "\"");
   if (root.has("version")) {
@@ -275,6 +275,16 @@ Scene readScene(const json& doc, const std::string& file) {
   s.start = readConfig(root["start"], s);
   s.goal = readConfig(root["goal"], s);
   if (root.has("parameters")) s.parameters = readParameters(root["parameters"]);
+  if (root.has("bounds")) {
+    const JsonNode b = root["bounds"];
+    b.requireObject();
+    onlyKeys(b, {"min", "max"});
+    s.bounds.set = true;
+    s.bounds.min = b["min"].vec3();
+    s.bounds.max = b["max"].vec3();
+    for (int i = 0; i < 3; ++i)
+      if (!(s.bounds.min[i] < s.bounds.max[i])) b["max"].fail("a point above /bounds/min on every axis");
+  }
   loadSceneAssets(s);
   return s;
 }
@@ -509,6 +519,9 @@ json sceneToJson(const Scene& s) {
 
   j["start"] = writeConfig(s, s.start);
   j["goal"] = writeConfig(s, s.goal);
+  if (s.bounds.set)
+    j["bounds"] = {{"min", {r9(s.bounds.min.x()), r9(s.bounds.min.y()), r9(s.bounds.min.z())}},
+                   {"max", {r9(s.bounds.max.x()), r9(s.bounds.max.y()), r9(s.bounds.max.z())}}};
 
   json env = json::array();
   for (const EnvironmentItem& item : s.environment) {

@@ -52,7 +52,7 @@ CooperativeSpace::CooperativeSpace(const ReducedSystem& sys) : sys_(sys) {
       zMin_ = std::max(zMin_, h.arm->shoulderInBase.z() - h.arm->maxReach - gzHi);
       zMax_ = std::min(zMax_, h.arm->shoulderInBase.z() + h.arm->maxReach - gzLo);
     }
-  if (carriers_.empty() || s.object.grasps.empty()) zMin_ = 0, zMax_ = 2.5;
+  if (carriers_.empty() || s.object.grasps.empty()) zMin_ = sys.lower()[2], zMax_ = sys.upper()[2];
   // Non-rigid link between each pair of characters: their grasps are a fixed distance apart on the object, and
   // each base stays within reach of its own grasps.
   for (int a = 0; a < sys.numCharacters(); ++a)

@@ -51,8 +51,12 @@ ReducedSystem::ReducedSystem(const Scene& scene) : scene_(scene) {
     }
   }
   if (!(lo.x() < hi.x())) lo = Vec3(-10, -10, 0), hi = Vec3(10, 10, 3);
-  lower_.head<3>() = Vec3(lo.x(), lo.y(), 0.0);
-  upper_.head<3>() = Vec3(hi.x(), hi.y(), std::max(hi.z(), 2.5));
+  // A carried object's height is the arms' to bound (the cooperative space), up to a human-scale ceiling; an
+  // object nothing carries (a rigid-body problem) moves within the problem's own volume, at any scale.
+  const bool carried = !scene.object.grasps.empty();
+  if (scene.bounds.set) lo = scene.bounds.min, hi = scene.bounds.max;
+  lower_.head<3>() = Vec3(lo.x(), lo.y(), carried ? 0.0 : lo.z());
+  upper_.head<3>() = Vec3(hi.x(), hi.y(), carried ? std::max(hi.z(), 2.5) : hi.z());
   if (!horizontal()) {
     lower_.segment<2>(3).setConstant(-magic::kFreeObjectTilt);
     upper_.segment<2>(3).setConstant(magic::kFreeObjectTilt);

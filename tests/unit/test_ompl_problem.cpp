@@ -126,13 +126,19 @@ TEST(OmplProblem, Se2ProblemIsAHorizontalObject) {
   EXPECT_NEAR(s.goal.object.yaw, -1.0, 1e-9);
 }
 
-TEST(OmplProblem, LowProblemsAreLiftedToPositiveHeights) {
+TEST(OmplProblem, NumbersAreKeptAndTheVolumeBoundsTheObject) {
+  // Below zero and above any human height: an uncarried object has no height cap, and nothing is lifted.
   const OmplProblem p = readOmplProblem(write("low.cfg", edited("start.z = 1", "start.z = -0.5")));
   std::vector<std::string> warnings;
   const nlohmann::json j = omplProblemToScene(p, (dir() / "low.json").string(), warnings);
-  EXPECT_NEAR(j["start"]["object"]["xyz"][2].get<double>(), 0.0, 1e-12);
-  EXPECT_NEAR(j["goal"]["object"]["xyz"][2].get<double>(), 2.0, 1e-12);
-  EXPECT_NEAR(j["environment"][0]["xyz"][2].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(j["start"]["object"]["xyz"][2].get<double>(), -0.5, 1e-12);
+  EXPECT_NEAR(j["goal"]["object"]["xyz"][2].get<double>(), 1.5, 1e-12);
+  EXPECT_FALSE(j["environment"][0].contains("xyz"));
+  ASSERT_TRUE(j.contains("bounds"));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(j["bounds"]["min"][i].get<double>(), p.volumeMin[i]);
+    EXPECT_DOUBLE_EQ(j["bounds"]["max"][i].get<double>(), p.volumeMax[i]);
+  }
 }
 
 TEST(OmplProblem, BrokenFilesAreRefusedWithLineAndExpectation) {

@@ -305,6 +305,28 @@ TEST(SceneJson, RefusesBadNumbers) {
   }
 }
 
+TEST(SceneJson, TimeLimitAndBoundsRoundTripAndBadOnesAreRefused) {
+  json d = json::parse(kMini);
+  d["parameters"] = {{"time_limit", 12.5}};
+  d["bounds"] = {{"min", {-1, -2, -3}}, {"max", {40, 50, 60}}};
+  const Scene s = parseScene(d.dump(), "mini.json");
+  EXPECT_DOUBLE_EQ(s.parameters.timeLimit, 12.5);
+  ASSERT_TRUE(s.bounds.set);
+  EXPECT_TRUE(s.bounds.max.isApprox(Vec3(40, 50, 60)));
+  const Scene back = parseScene(sceneToJson(s).dump(), "back.json");
+  EXPECT_EQ(compareScenes(s, back, 1e-9), "");
+  EXPECT_DOUBLE_EQ(parseScene(kMini, "mini.json").parameters.timeLimit, PlanningParameters::kDefaultTimeLimit);
+  d["parameters"] = {{"time_limit", 0}};
+  EXPECT_REFUSED(d, "/parameters/time_limit", "expected a positive number");
+  d["parameters"] = {{"time_limit", "ten"}};
+  EXPECT_REFUSED(d, "/parameters/time_limit", "expected a number");
+  d = json::parse(kMini);
+  d["bounds"] = {{"min", {0, 0, 5}}, {"max", {1, 1, 1}}};
+  EXPECT_REFUSED(d, "/bounds/max", "above /bounds/min");
+  d["bounds"] = {{"min", {0, 0, 0}}};
+  EXPECT_REFUSED(d, "/bounds/max", "");
+}
+
 TEST(SceneJson, RefusesBrokenConstraintsAndMissingMeshes) {
   json d = json::parse(kMini);
   d["object"]["constraints"] = {{"keep_horizontal", true}};
