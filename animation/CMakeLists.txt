@@ -10,6 +10,7 @@ add_library(porter_animation
   tuning/adaptability_tuning.cpp
   tuning/grasp_tuning.cpp
   pipeline.cpp
+  pipeline_outcome.cpp
   generate_animation.cpp
   grasp_feasibility.cpp
   motion/bvh.cpp
@@ -24,5 +25,6 @@ add_library(porter_animation
   motion/gait_model.cpp
   locomotion/velocity_space.cpp
   locomotion/locomotion_controller.cpp
+  locomotion/locomotion_controllers.cpp
 )
 target_link_libraries(porter_animation PUBLIC porter_planner PRIVATE Qhull::qhull_r)

@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <memory>
-#include <mutex>
 
 #include "animation/ik/human_arm_ik.hpp"
 #include "animation/ik/robot_ik.hpp"
-#include "animation/locomotion/locomotion_controller.hpp"
+#include "animation/locomotion/locomotion_controllers.hpp"
 #include "core/kinematics.hpp"
 #include "core/paths.hpp"
 
@@ -30,81 +27,6 @@ HumanArmComfort carryingComfort(const Character& ch, const Arm& arm) {
   c.posture = armAngles(ch.model, arm, ch.rest);
   c.wristWeight = magic::kCarryWristWeight;
   return c;
-}
-
-// 64-bit digest of everything in a motion library that a locomotion controller reads.
-class Digest {
-public:
-  void add(const void* data, std::size_t bytes) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (; bytes >= 8; p += 8, bytes -= 8) {
-      std::uint64_t w;
-      std::memcpy(&w, p, 8);
-      mix(w);
-    }
-    std::uint64_t w = 0;
-    std::memcpy(&w, p, bytes);
-    mix(w ^ (std::uint64_t(bytes) << 56));
-  }
-  void add(double x) { add(&x, sizeof x); }
-  void add(const std::string& s) { add(s.data(), s.size()); }
-  std::uint64_t value() const { return h_; }
-
-private:
-  void mix(std::uint64_t w) {
-    h_ = (h_ ^ w) * 0x9E3779B97F4A7C15ULL;
-    h_ ^= h_ >> 29;
-  }
-  std::uint64_t h_ = 0xCBF29CE484222325ULL;
-};
-
-std::uint64_t digestOf(const std::vector<Clip>& library) {
-  Digest d;
-  for (const Clip& c : library) {
-    d.add(c.name);
-    d.add(c.frameTime);
-    for (const Skeleton::Joint& j : c.skeleton.joints) {
-      d.add(j.name);
-      d.add(double(j.parent));
-      d.add(j.offset.data(), sizeof(Vec3));
-      d.add(j.channels.data(), j.channels.size() * sizeof(Channel));
-      for (const Vec3& e : j.endSites) d.add(e.data(), sizeof(Vec3));
-    }
-    for (const Clip::Frame& f : c.frames) {
-      d.add(f.translations.data(), f.translations.size() * sizeof(Vec3));
-      d.add(f.rotations.data(), f.rotations.size() * sizeof(Quat));
-    }
-  }
-  return d.value();
-}
-
-// A controller's tables take 10 ms to prepare from the library's clips, five times what animating a 300-frame
-// trajectory takes; the same mannequin walks the same library again at every replanning, frame rate and run.
-// Kept by the library's digest, the mannequin (held, so that its address is not reused) and its scale.
-std::shared_ptr<const LocomotionController> controllerFor(const std::shared_ptr<const Character>& mannequin,
-                                                          const std::vector<Clip>& library, double ratio) {
-  struct Entry {
-    std::shared_ptr<const Character> mannequin;
-    double ratio = 1;
-    std::uint64_t digest = 0;
-    std::shared_ptr<const LocomotionController> controller;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> kept;  // most recently used last
-  const std::uint64_t digest = digestOf(library);
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (std::size_t i = 0; i < kept.size(); ++i)
-      if (kept[i].mannequin == mannequin && kept[i].ratio == ratio && kept[i].digest == digest) {
-        std::rotate(kept.begin() + i, kept.begin() + i + 1, kept.end());
-        return kept.back().controller;
-      }
-  }
-  auto controller = std::make_shared<const LocomotionController>(*mannequin, scaledLibrary(library, ratio));
-  const std::lock_guard<std::mutex> lock(mutex);
-  if (kept.size() >= magic::kControllersKept) kept.erase(kept.begin());
-  kept.push_back({mannequin, ratio, digest, controller});
-  return controller;
 }
 
 }  // namespace
@@ -155,6 +77,13 @@ std::vector<Clip> loadLibrary(const std::string& dir) { return loadMotionLibrary
 Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Trajectory& traj,
                             const std::vector<Clip>& library, GenerateReport& report,
                             const std::function<bool()>& stop) {
+  LocomotionControllers controllers(library);
+  return generateAnimation(sys, traj, controllers, report, stop);
+}
+
+Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Trajectory& traj,
+                            LocomotionControllers& controllers, GenerateReport& report,
+                            const std::function<bool()>& stop) {
   auto stopped = [&] { return stop && (report.cancelled = report.cancelled || stop()); };
   const Scene& scene = sys.scene();
   const int n = static_cast<int>(traj.frames.size());
@@ -175,10 +104,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
       PlanarTrajectory pt;
       pt.frameTime = 1.0 / traj.fps;
       for (const VecX& q : traj.frames) pt.poses.push_back(sys.base(q, c));
-      // The built-in library is on the 1.75 m mannequin; taller or shorter ones walk it scaled.
-      const double ratio = library.empty() ? 1.0 : ch.height / magic::kLibraryStature;
-      const auto controller = controllerFor(scene.characters[c].character, library, ratio);
-      LocomotionResult r = controller->animate(pt);
+      LocomotionResult r = controllers.of(ch).animate(pt);
       frames = std::move(r.frames);
       report.footSlidingPerStep += r.report.sliding.mean;
       report.outsideHullFraction += r.report.outsideFraction;

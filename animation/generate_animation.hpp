@@ -15,14 +15,14 @@
 
 namespace porter::animation {
 
+class LocomotionControllers;
+
 namespace magic {
 /// Stature of the mannequin the built-in motion library was generated on (data/characters/mannequin.json).
 constexpr double kLibraryStature = 1.75;
 /// When a mannequin's arm can't reach, the clavicle is lifted in this many steps of its range (the first that
 /// reaches is kept).
 constexpr int kShrugSteps = 4;
-/// Prepared locomotion controllers remembered across calls (mannequins x libraries x statures).
-constexpr std::size_t kControllersKept = 8;
 /// Frames of a grasp loop between two questions to a stop function (a question costs less than a frame's IK).
 constexpr int kStopCheckFrames = 64;
 /// Weight of the wrist against the shoulder in the arms' comfort (HumanArmComfort): below 1, a carrying hand
@@ -60,6 +60,10 @@ Shrug shrugOf(const Character& mannequin, const Arm& arm);
 /// made so far is returned (not an animation to use).
 Animation generateAnimation(const planner::ReducedSystem& system, const planner::Trajectory& trajectory,
                             const std::vector<Clip>& library, GenerateReport& report,
+                            const std::function<bool()>& stop = nullptr);
+/// The same with the mannequins' controllers from `controllers` (prepared there when first asked).
+Animation generateAnimation(const planner::ReducedSystem& system, const planner::Trajectory& trajectory,
+                            LocomotionControllers& controllers, GenerateReport& report,
                             const std::function<bool()>& stop = nullptr);
 
 }  // namespace porter::animation

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <unordered_map>
 
 #include "animation/generate_animation.hpp"
@@ -93,8 +92,7 @@ struct GraspFeasibility::Clearance {
   std::vector<std::pair<int, GroupId>> trunks;  // (character, group)
 };
 
-// Answers by rounded placement, per character. operator() is called from the planner's threads: the mutex
-// guards this and the clearance world's poses.
+// Answers by rounded placement, per character.
 struct GraspFeasibility::Memory {
   struct Key {
     int character;
@@ -108,7 +106,6 @@ struct GraspFeasibility::Memory {
       return static_cast<std::size_t>(h ^ (h >> 29));
     }
   };
-  std::mutex mutex;
   std::unordered_map<Key, bool, Hash> ok;
   std::uint64_t hits = 0, misses = 0;
 };
@@ -312,22 +309,15 @@ int GraspFeasibility::characterFailures(int c, const Pose& relative, bool firstO
   return n;
 }
 
-std::uint64_t GraspFeasibility::placementHits() const {
-  std::lock_guard<std::mutex> lock(memory_->mutex);
-  return memory_->hits;
-}
+std::uint64_t GraspFeasibility::placementHits() const { return memory_->hits; }
 
-std::uint64_t GraspFeasibility::placementMisses() const {
-  std::lock_guard<std::mutex> lock(memory_->mutex);
-  return memory_->misses;
-}
+std::uint64_t GraspFeasibility::placementMisses() const { return memory_->misses; }
 
 int GraspFeasibility::failures(const VecX& q, bool firstOnly) const {
   if (q.size() != dofs_)
     throw Error("GraspFeasibility: configuration of size " + std::to_string(q.size()) + ", expected " +
                 std::to_string(dofs_));
   const Pose object = objectOf(q, horizontal_);
-  std::lock_guard<std::mutex> lock(memory_->mutex);
   int n = 0;
   // The forearms meet the environment: that depends on where the object is in the world, so it isn't
   // remembered (one collision query, cheaper than the arms' IK).

@@ -69,7 +69,8 @@ public:
   ~GraspFeasibility();
 
   /// True when every grasp closes by IK from every kept posture of its character (reduced configuration of
-  /// the scene, size reducedDofs(scene)). Thread-safe.
+  /// the scene, size reducedDofs(scene)). Not for concurrent calls: it remembers placements and moves its
+  /// clearance world.
   bool operator()(const VecX& reduced) const;
   /// Number of (grasp, posture) pairs that fail, plus one when the object meets a trunk or a forearm the
   /// environment; 0 exactly when operator() is true.

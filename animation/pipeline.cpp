@@ -12,6 +12,24 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+Failure failureAt(Stage stage, FailureKind kind) {
+  Failure f;
+  f.stage = stage;
+  f.kind = kind;
+  return f;
+}
+
+FailureKind kindOf(planner::PathFailureKind k) {
+  switch (k) {
+    case planner::PathFailureKind::None: return FailureKind::None;
+    case planner::PathFailureKind::StartInvalid: return FailureKind::StartInvalid;
+    case planner::PathFailureKind::GoalInvalid: return FailureKind::GoalInvalid;
+    case planner::PathFailureKind::Stopped: return FailureKind::Stopped;
+    case planner::PathFailureKind::NotConnected: return FailureKind::NotConnected;
+  }
+  return FailureKind::NotConnected;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(const Scene& scene, PipelineOptions options) : scene_(scene), options_(std::move(options)) {
@@ -28,7 +46,13 @@ Pipeline::Pipeline(const Scene& scene, PipelineOptions options) : scene_(scene),
 
 Pipeline::~Pipeline() = default;
 
+const LocomotionController* Pipeline::locomotionController(int character) const {
+  if (!controllers_ || character < 0 || character >= static_cast<int>(scene_.characters.size())) return nullptr;
+  return controllers_->find(*scene_.characters[character].character);
+}
+
 void Pipeline::learn(const planner::StopFn& stop, const std::function<void(double)>& progress) {
+  failure_ = {};
   planning_->learn(stop, progress);
   times_.learn = planning_->times().learn;
   stage_ = PipelineStage::Learned;
@@ -37,14 +61,14 @@ void Pipeline::learn(const planner::StopFn& stop, const std::function<void(doubl
 
 bool Pipeline::plan(const planner::StopFn& stop) {
   if (stage_ == PipelineStage::None) learn(stop);
+  failure_ = {};
   if (!planning_->computePath(stop)) {
-    if (stop && stop()) {  // cancelled: the last path, animation and tuning stay
-      reason_ = "cancelled";
-      return false;
-    }
-    reason_ = planning_->reason();
+    // cancelled: the last path, animation and tuning stay
+    if (stop && stop()) return fail(failureAt(Stage::Plan, FailureKind::Cancelled));
+    Failure f = failureAt(Stage::Plan, kindOf(planning_->failure().kind));
+    f.path = planning_->failure();
     stage_ = PipelineStage::Learned;
-    return false;
+    return fail(std::move(f));
   }
   planning_->sample(options_.fps);
   times_.path = planning_->times().path;
@@ -54,10 +78,8 @@ bool Pipeline::plan(const planner::StopFn& stop) {
 }
 
 bool Pipeline::resample(double fps) {
-  if (stage_ < PipelineStage::Planned) {
-    reason_ = "resample needs a path";
-    return false;
-  }
+  failure_ = {};
+  if (stage_ < PipelineStage::Planned) return fail(failureAt(Stage::Resample, FailureKind::OutOfOrder));
   planning_->sample(fps);
   times_.trajectory = planning_->times().trajectory;
   stage_ = PipelineStage::Planned;
@@ -65,17 +87,14 @@ bool Pipeline::resample(double fps) {
 }
 
 bool Pipeline::animate(const planner::StopFn& stop) {
-  if (stage_ < PipelineStage::Planned) {
-    reason_ = "animate needs a planned trajectory";
-    return false;
-  }
+  failure_ = {};
+  if (stage_ < PipelineStage::Planned) return fail(failureAt(Stage::Animate, FailureKind::OutOfOrder));
   if (library_.empty()) library_ = loadLibrary(options_.motions);
+  if (!controllers_) controllers_ = std::make_unique<LocomotionControllers>(library_);
   GenerateReport report;
-  Animation made = generateAnimation(planning_->space().system(), planning_->trajectory(), library_, report, stop);
-  if (report.cancelled || (stop && stop())) {
-    reason_ = "cancelled";
-    return false;
-  }
+  Animation made =
+      generateAnimation(planning_->space().system(), planning_->trajectory(), *controllers_, report, stop);
+  if (report.cancelled || (stop && stop())) return fail(failureAt(Stage::Animate, FailureKind::Cancelled));
   generate_ = report;
   animation_ = std::move(made);
   untuned_ = animation_;
@@ -88,10 +107,8 @@ bool Pipeline::animate(const planner::StopFn& stop) {
 }
 
 bool Pipeline::tune(const planner::StopFn& stop) {
-  if (stage_ < PipelineStage::Animated) {
-    reason_ = "tune needs an animation";
-    return false;
-  }
+  failure_ = {};
+  if (stage_ < PipelineStage::Animated) return fail(failureAt(Stage::Tune, FailureKind::OutOfOrder));
   const auto t0 = std::chrono::steady_clock::now();
   Animation tuned = untuned_;  // rerunnable: always tune what GENERATEANIMATION made
   world_ = std::make_unique<BodyWorld>(scene_, planning_->space().world());  // the planner's environment BVH
@@ -99,10 +116,8 @@ bool Pipeline::tune(const planner::StopFn& stop) {
   // Each retry tunes with its own stream of the one seed.
   TuningReport report =
       tuneAnimation(*world_, tuned, before, planning_->seed() * 1000003ULL + retries_, options_.tuning, stop);
-  if (stop && stop()) {  // cancelled: the last tuning's results stay
-    reason_ = "cancelled";
-    return false;
-  }
+  // cancelled: the last tuning's results stay
+  if (stop && stop()) return fail(failureAt(Stage::Tune, FailureKind::Cancelled));
   animation_ = std::move(tuned);
   before_ = std::move(before);
   tuning_ = std::move(report);
@@ -112,9 +127,13 @@ bool Pipeline::tune(const planner::StopFn& stop) {
   times_.residual = since(t0);
   if (after_.collidingFrames > 0) {
     if (tuning_.failedFrame < 0 && !after_.collisions.empty()) tuning_.failedFrame = after_.collisions.front().frame;
-    reason_ = tuning_.reason.empty() ? std::to_string(after_.collidingFrames) + " frames still collide after tuning"
-                                     : tuning_.reason;
-    return false;
+    Failure f =
+        failureAt(Stage::Tune, tuning_.reason.empty() ? FailureKind::StillColliding : FailureKind::TuningFailed);
+    f.block = tuning_.failedBlock;
+    f.frame = tuning_.failedFrame;
+    f.collidingFrames = after_.collidingFrames;
+    f.tuning = tuning_.reason;
+    return fail(std::move(f));
   }
   stage_ = PipelineStage::Tuned;
   return true;
@@ -132,6 +151,7 @@ bool Pipeline::run(const planner::StopFn& stop, const std::function<void(double)
   const auto t0 = std::chrono::steady_clock::now();
   const double learnedBefore = stage_ == PipelineStage::None ? 0.0 : times_.learn;
   retries_ = 0;
+  failure_ = {};
   // Learning is the first half of the progress bar; each attempt of the loop shares the rest.
   if (stage_ == PipelineStage::None)
     learn(stop, progress ? std::function<void(double)>([&](double f) { progress(0.5 * f); }) : nullptr);
@@ -139,35 +159,41 @@ bool Pipeline::run(const planner::StopFn& stop, const std::function<void(double)
   attempts_.clear();
   for (;;) {
     if (stop && stop()) {
-      reason_ = "cancelled";
+      fail(failureAt(Stage::Run, FailureKind::Cancelled));
       break;
     }
     if (!plan(stop)) {
-      attempts_.push_back("no path: " + reason_);
+      if (failure_.kind == FailureKind::Cancelled) attempts_.push_back({AttemptOutcome::Cancelled, 0, failure_});
+      else attempts_.push_back({AttemptOutcome::NoPath, 0, failure_});
       break;
     }
     if (!animate(stop)) {
-      attempts_.push_back("cancelled");
+      attempts_.push_back({AttemptOutcome::Cancelled, 0, failure_});
       break;
     }
     if (tune(stop)) {
-      attempts_.push_back("tuned: " + std::to_string(before_.collidingFrames) + " colliding frames cleared");
+      attempts_.push_back({AttemptOutcome::Tuned, before_.collidingFrames, {}});
       ok = true;
       break;
     }
-    if (stop && stop()) {  // tune() said "cancelled"
-      attempts_.push_back("cancelled");
+    if (stop && stop()) {  // tune() was cancelled
+      attempts_.push_back({AttemptOutcome::Cancelled, 0, failure_});
       break;
     }
     // Algorithm 3: drop the edge where tuning failed and search again, up to ntry times.
-    const std::string why = reason_;
-    attempts_.push_back("tuning failed at frame " + std::to_string(tuning_.failedFrame) + ": " + why);
+    attempts_.push_back({AttemptOutcome::TuningFailed, 0, failure_});
+    Failure giveUp = failure_;
+    giveUp.stage = Stage::Run;
+    giveUp.cause = failure_.kind;
     if (retries_ >= ntry()) {
-      reason_ = "tuning failed after " + std::to_string(retries_) + " replanning attempts: " + why;
+      giveUp.kind = FailureKind::ReplanningExhausted;
+      giveUp.retries = retries_;
+      fail(std::move(giveUp));
       break;
     }
     if (!removeFailedEdge()) {
-      reason_ = "tuning failed and no roadmap edge could be removed: " + why;
+      giveUp.kind = FailureKind::NoEdgeToRemove;
+      fail(std::move(giveUp));
       break;
     }
     ++retries_;

@@ -9,6 +9,8 @@
 #include "animation/animation.hpp"
 #include "animation/body_world.hpp"
 #include "animation/generate_animation.hpp"
+#include "animation/locomotion/locomotion_controllers.hpp"
+#include "animation/pipeline_outcome.hpp"
 #include "animation/residual_collisions.hpp"
 #include "animation/tuning.hpp"
 #include "planner/path_planning.hpp"
@@ -41,27 +43,30 @@ public:
 
   /// Learns the roadmap (or loads it). progress in [0, 1].
   void learn(const planner::StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
-  /// COMPUTEPATH and SAMPLING. False with reason() when there is no path; a cancelled search (stop) keeps the
+  /// COMPUTEPATH and SAMPLING. False with failure() when there is no path; a cancelled search (stop) keeps the
   /// last path, animation and tuning.
   bool plan(const planner::StopFn& stop = nullptr);
   /// SAMPLING again at another frame rate, keeping the path (the paper times each scene at two rates).
   bool resample(double fps);
   /// GENERATEANIMATION on the current trajectory. A stop() seen by the end leaves the last results as they were
-  /// and returns false with reason() "cancelled".
+  /// and returns false with failure() Cancelled.
   bool animate(const planner::StopFn& stop = {});
-  /// Finds the residual collisions of the animation, then TUNING. False with reason() when a block stays;
-  /// a stop() between blocks leaves the last results as they were and returns false with reason() "cancelled".
+  /// Finds the residual collisions of the animation, then TUNING. False with failure() when a block stays;
+  /// a stop() between blocks leaves the last results as they were and returns false with failure() Cancelled.
   bool tune(const planner::StopFn& stop = {});
   /// Failure recovery: removes the roadmap edge under the frame where tuning failed. False when there is none.
   bool removeFailedEdge();
-  /// Every stage, with replanning after tuning failures (Algorithm 3). False with reason() on failure.
+  /// Every stage, with replanning after tuning failures (Algorithm 3). False with failure() on failure.
   bool run(const planner::StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
 
   PipelineStage stage() const { return stage_; }
-  const std::string& reason() const { return reason_; }
+  /// Why the last stage that failed did (kind None before any failure).
+  const Failure& failure() const { return failure_; }
+  /// failure() in words.
+  std::string reason() const { return describe(failure_); }
   int retries() const { return retries_; }
-  /// What became of each attempt of run(), in order (why tuning failed, which edge went, or success).
-  const std::vector<std::string>& attempts() const { return attempts_; }
+  /// What became of each attempt of run(), in order (why tuning failed, or success).
+  const std::vector<Attempt>& attempts() const { return attempts_; }
   const PipelineTimes& times() const { return times_; }
 
   planner::PathPlanning& planning() { return *planning_; }
@@ -74,6 +79,9 @@ public:
   const TuningReport& tuningReport() const { return tuning_; }
   BodyWorld& bodyWorld() { return *world_; }
   const Scene& scene() const { return scene_; }
+  /// The locomotion controller GENERATEANIMATION prepared for mannequin `character` (index in the scene), or
+  /// nullptr before animate() or for a robot.
+  const LocomotionController* locomotionController(int character) const;
   const PipelineOptions& options() const { return options_; }
 
 private:
@@ -82,15 +90,20 @@ private:
   std::unique_ptr<planner::PathPlanning> planning_;
   std::unique_ptr<BodyWorld> world_;
   std::vector<Clip> library_;
+  std::unique_ptr<LocomotionControllers> controllers_;  // on library_, made with it
   Animation animation_, untuned_;
   GenerateReport generate_;
   ResidualReport before_, after_;
   TuningReport tuning_;
   PipelineTimes times_;
   PipelineStage stage_ = PipelineStage::None;
-  std::string reason_;
+  Failure failure_;
   int retries_ = 0;
-  std::vector<std::string> attempts_;
+  std::vector<Attempt> attempts_;
+  bool fail(Failure f) {
+    failure_ = std::move(f);
+    return false;
+  }
   int ntry() const { return options_.ntry >= 0 ? options_.ntry : scene_.parameters.ntry; }
 };
 

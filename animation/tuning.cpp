@@ -47,10 +47,11 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
     r.collisionChecks = world.checks() - checks0;
     return r;
   };
-  const auto fail = [&](int frame, std::string reason) {
+  const auto fail = [&](const CollisionBlock& block, int frame, std::string reason) {
     r.success = false;
     if (r.failedFrame < 0) {
       r.failedFrame = frame;
+      r.failedBlock = block;
       r.reason = std::move(reason);
     }
   };
@@ -60,9 +61,9 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
     if (b.chain == Chain::Locomotion) {
       ++r.blocksFailed;
       r.blocks.push_back({b, false, -1, -1, 0});
-      fail(b.first, "the legs or pelvis of " + scene.characters[b.character].name + " collide in frames " +
-                        std::to_string(b.first) + "-" + std::to_string(b.last) +
-                        " (locomotion is not tuned; the path must change)");
+      fail(b, b.first, "the legs or pelvis of " + scene.characters[b.character].name + " collide in frames " +
+                           std::to_string(b.first) + "-" + std::to_string(b.last) +
+                           " (locomotion is not tuned; the path must change)");
     }
   if (!r.success) return finish();
 
@@ -71,7 +72,7 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
   int changedLo = anim.numFrames(), changedHi = -1;
   const auto tuneOne = [&](const CollisionBlock& found) {
     if (stop && stop()) {
-      fail(found.first, "cancelled");
+      fail(found, found.first, "cancelled");
       return false;
     }
     const CollisionBlock b = stillColliding(world, anim, found);
@@ -83,7 +84,7 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
     r.blocks.push_back({b, o.ok, o.firstChanged, o.lastChanged, o.attempts});
     if (!o.ok) {
       ++r.blocksFailed;
-      fail(o.badFrame >= b.first && o.badFrame <= b.last ? o.badFrame : b.first, o.reason);
+      fail(b, o.badFrame >= b.first && o.badFrame <= b.last ? o.badFrame : b.first, o.reason);
       return false;
     }
     ++r.blocksTuned;
@@ -112,8 +113,9 @@ TuningReport tuneAnimation(BodyWorld& world, Animation& anim, const ResidualRepo
   if (changedHi >= changedLo)
     for (const ChainCollision& cc : collisionsInFrames(world, anim, changedLo, changedHi)) {
       ++r.blocksFailed;
-      fail(cc.frame, std::string("tuning left the ") + chainName(cc.chain) + " chain of " +
-                         scene.characters[cc.character].name + " colliding in frame " + std::to_string(cc.frame));
+      fail({cc.character, cc.chain, cc.frame, cc.frame}, cc.frame,
+           std::string("tuning left the ") + chainName(cc.chain) + " chain of " + scene.characters[cc.character].name +
+               " colliding in frame " + std::to_string(cc.frame));
       break;
     }
   return finish();

@@ -30,6 +30,9 @@ struct TuningReport {
   int tunedFrames = 0;          ///< frames whose configuration tuning changed
   int blocksTuned = 0, blocksFailed = 0;
   int failedFrame = -1;         ///< a frame of the first block that could not be tuned (failure recovery uses it)
+  /// That block: its character, chain and frames (one frame when the final check found a new collision);
+  /// character -1 while nothing failed.
+  CollisionBlock failedBlock{-1, Chain::Locomotion, -1, -1};
   std::string reason;           ///< why tuning failed, for the report
   double seconds = 0;
   std::uint64_t collisionChecks = 0;

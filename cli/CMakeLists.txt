@@ -10,6 +10,7 @@ add_executable(porter
   main.cpp
   info_command.cpp
   plan_command.cpp
+  outcome_json.cpp
   bench_command.cpp
   plugins_command.cpp
   import_ompl_command.cpp

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/outcome_json.hpp"
 #include "core/error.hpp"
 #include "core/scene_json.hpp"
 #include "animation/export/bvh_export.hpp"
@@ -66,6 +67,7 @@ int runPlan(const std::vector<std::string>& args) {
   report["stage"] = stage;
   report["success"] = ok;
   if (!ok) report["reason"] = pipe.reason();
+  if (!ok) report["failure"] = toJson(scene, pipe.failure());
   report["seed"] = plan.seed();
   report["planner"] = plan.plannerName();
   report["frames"] = planned ? plan.trajectory().frames.size() : 0;
@@ -126,7 +128,8 @@ int runPlan(const std::vector<std::string>& args) {
   }
   if (stage == "tune") {
     report["retries"] = pipe.retries();
-    report["attempts"] = pipe.attempts();
+    report["attempts"] = nlohmann::json::array();
+    for (const animation::Attempt& a : pipe.attempts()) report["attempts"].push_back(toJson(scene, a));
   }
   report["stages"]["total"] = {{"seconds", stage == "tune" ? t.total
                                                           : t.learn + t.path + t.trajectory + t.locomotion + t.manipulation}};

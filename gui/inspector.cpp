@@ -212,7 +212,7 @@ bool Inspector::run(Stage stage) {
       log_->error(tr("Cannot plan: %1").arg(QString::fromStdString(e.what())));
       return false;
     }
-    roadmap_ = std::make_unique<RoadmapDrawing>(pipeline_->planning().space().system());
+    roadmap_ = std::make_unique<RoadmapDrawing>(*scene_);
     overlay_->addChild(roadmap_->node());
     updateDrawings();
     snapshotVersion_ = drawnVersion_ = 0;
@@ -252,17 +252,17 @@ bool Inspector::run(Stage stage) {
       case Stage::All: ok = p->run(stop, learning(report)); break;
     }
     if (needLibrary && p->stage() >= an::PipelineStage::Animated) {
-      // The velocity space as the controller builds it from the built-in library (§3.2.2).
-      const porter::Scene& s = p->scene();
-      for (const porter::CharacterInstance& ci : s.characters) {
-        if (ci.character->kind != porter::CharacterKind::Mannequin) continue;
-        const an::LocomotionController controller(*ci.character, an::loadLibrary(p->options().motions));
-        library_ = std::make_unique<an::VelocitySpace>(controller.space());
-        for (const an::LocomotionClip& c : controller.clips()) clipNames_.push_back(QString::fromStdString(c.name));
+      // The velocity space (§3.2.2) of the first mannequin's controller, as GENERATEANIMATION prepared it.
+      for (int c = 0; c < static_cast<int>(p->scene().characters.size()); ++c) {
+        const an::LocomotionController* controller = p->locomotionController(c);
+        if (!controller) continue;
+        library_ = std::make_unique<an::VelocitySpace>(controller->space());
+        for (const an::LocomotionClip& clip : controller->clips())
+          clipNames_.push_back(QString::fromStdString(clip.name));
         break;
       }
     }
-    if (!ok && p->reason() != "cancelled") message = QString::fromStdString(p->reason());
+    if (!ok && p->failure().kind != an::FailureKind::Cancelled) message = QString::fromStdString(p->reason());
     return ok;
   };
   // A busy indicator for the stages that do not report progress.
@@ -323,14 +323,14 @@ void Inspector::finished(const QString& name, bool ok, bool cancelled, const QSt
     const an::PipelineTimes& t = pipeline_->times();
     if (stage == Stage::All) {
       // Tuning ran on the last attempt unless it ended before (no path, cancelled).
-      const std::vector<std::string>& attempts = pipeline_->attempts();
+      const std::vector<an::Attempt>& attempts = pipeline_->attempts();
       tuneRan_ = pipeline_->stage() == an::PipelineStage::Tuned ||
-                 (!attempts.empty() && attempts.back().rfind("tuning failed", 0) == 0);
+                 (!attempts.empty() && attempts.back().outcome == an::AttemptOutcome::TuningFailed);
       for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune})
         if (done_ >= static_cast<int>(s) || (s == Stage::Tune && tuneRan_))
           panel_->setStageTime(s, stageTime(t, s), s != Stage::Tune || done_ >= static_cast<int>(Stage::Tune));
       for (std::size_t i = 0; i < attempts.size(); ++i)
-        log_->info(tr("Attempt %1: %2").arg(i + 1).arg(QString::fromStdString(attempts[i])));
+        log_->info(tr("Attempt %1: %2").arg(i + 1).arg(QString::fromStdString(an::describe(attempts[i]))));
       if (pipeline_->retries() > 0) log_->info(tr("%1 roadmap edges removed and planned again").arg(pipeline_->retries()));
     }
     const double time = stageTime(t, stage);

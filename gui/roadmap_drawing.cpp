@@ -78,8 +78,8 @@ void RoadmapDrawing::commit(Lines& l) {
   l.geometry->dirtyBound();
 }
 
-RoadmapDrawing::RoadmapDrawing(const pl::ReducedSystem& sys)
-    : sys_(sys), root_(new osg::Group), roadmap_(new osg::Group), paths_(new osg::Group), model_(new osg::Group) {
+RoadmapDrawing::RoadmapDrawing(const porter::Scene& scene)
+    : sys_(scene), root_(new osg::Group), roadmap_(new osg::Group), paths_(new osg::Group), model_(new osg::Group) {
   root_->setName("inspection");
   roadmap_->setName("roadmap");
   paths_->setName("paths");
@@ -99,7 +99,6 @@ RoadmapDrawing::RoadmapDrawing(const pl::ReducedSystem& sys)
   p->getOrCreateStateSet()->setRenderBinDetails(20, "RenderBin");
   paths_->addChild(p);
 
-  const porter::Scene& scene = sys.scene();
   if (scene.object.mesh) {
     objectBox_ = translucent(*scene.object.mesh, kObjectBoxColour);
     model_->addChild(objectBox_);

@@ -29,8 +29,10 @@ osg::Vec4 nodeKindColour(porter::planner::NodeKind kind);
 
 class RoadmapDrawing {
 public:
-  /// sys: the reduced system the roadmap was built in (kept by reference).
-  explicit RoadmapDrawing(const porter::planner::ReducedSystem& sys);
+  /// scene: the scene the roadmap was built in (kept by reference). The curves are steered in the drawing's
+  /// own reduced system: it draws on the GUI thread while the planner learns on the stage worker's, and a
+  /// system's steering objects (SteeringMemo) are for one thread.
+  explicit RoadmapDrawing(const porter::Scene& scene);
 
   osg::Group* node() const { return root_.get(); }
 
@@ -63,7 +65,7 @@ private:
   void addCurves(Lines& l, const porter::VecX& a, const porter::VecX& b, const osg::Vec4& objectColour,
                  float baseShade) const;
 
-  const porter::planner::ReducedSystem& sys_;
+  const porter::planner::ReducedSystem sys_;
   osg::ref_ptr<osg::Group> root_, roadmap_, paths_;
   osg::ref_ptr<osg::MatrixTransform> objectBox_;
   std::vector<osg::ref_ptr<osg::MatrixTransform>> bounds_;

@@ -11,6 +11,7 @@ add_library(porter_planner
   cooperative_space.cpp
   reduced_space.cpp
   path_planning.cpp
+  path_failure.cpp
   guide_path.cpp
   steering/local_path.cpp
   steering/bezier_steering.cpp

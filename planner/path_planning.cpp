@@ -95,15 +95,18 @@ bool PathPlanning::computePath(const StopFn& stop) {
   if (changedSinceGuide_) reguide();
   const QueryResult r = planner_->query(start, goal, stop);
   if (!r.success) {
-    reason_ = r.reason;
-    if (!space_->isValid(start)) reason_ += ": " + space_->whyInvalid(start);
-    else if (!space_->isValid(goal)) reason_ += ": " + space_->whyInvalid(goal);
+    failure_ = {PathFailureKind::NotConnected, r.reason, {}};
+    if (!space_->isValid(start)) failure_ = {PathFailureKind::StartInvalid, r.reason, space_->whyInvalid(start)};
+    else if (!space_->isValid(goal)) failure_ = {PathFailureKind::GoalInvalid, r.reason, space_->whyInvalid(goal)};
+    else if (stop && stop()) failure_.kind = PathFailureKind::Stopped;
+    reason_ = describe(failure_);
     times_.path = secondsSince(t0);
     return false;
   }
   raw_.waypoints = r.waypoints;
   rawNodes_ = r.nodes;
   smooth_ = shortcut(*space_, raw_, smoothRng_, options_.shortcutIterations);
+  failure_ = {};
   reason_.clear();
   times_.path = secondsSince(t0);
   return true;

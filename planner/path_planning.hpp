@@ -7,6 +7,7 @@
 
 #include "planner/guide_path.hpp"
 #include "planner/path.hpp"
+#include "planner/path_failure.hpp"
 #include "planner/planner.hpp"
 #include "planner/reduced_space.hpp"
 
@@ -64,6 +65,8 @@ public:
   int rawSegmentAt(const VecX& q) const;
 
   const std::string& reason() const { return reason_; }
+  /// Why the last computePath() found no path (kind None after one that did).
+  const PathFailure& failure() const { return failure_; }
   const Path& rawPath() const { return raw_; }
   const Path& path() const { return smooth_; }
   const Trajectory& trajectory() const { return trajectory_; }
@@ -96,6 +99,7 @@ private:
   GuidePath guide_;
   PathPlanningTimes times_;
   std::string reason_;
+  PathFailure failure_;
   bool loaded_ = false;
   Rng smoothRng_;
   std::vector<Vec3> failures_;  // where tuning failed, in order

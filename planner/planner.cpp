@@ -156,36 +156,27 @@ QueryResult Planner::query(const VecX& start, const VecX& goal, const StopFn& st
   }
 }
 
-namespace {
-
-std::map<std::string, PlannerFactory>& registry() {
-  static std::map<std::string, PlannerFactory> r;
-  return r;
-}
-
-}  // namespace
-
 // Defined in one file per planner.
 std::unique_ptr<Planner> makeVisibilityPrm(Space&, std::uint64_t, const PlannerOptions&);
 std::unique_ptr<Planner> makeBasicPrm(Space&, std::uint64_t, const PlannerOptions&);
 std::unique_ptr<Planner> makeRrtConnect(Space&, std::uint64_t, const PlannerOptions&);
 
-static void registerBuiltins() {
-  static bool done = false;
-  if (done) return;
-  done = true;
-  registry().emplace("visprm", makeVisibilityPrm);
-  registry().emplace("prm", makeBasicPrm);
-  registry().emplace("rrtconnect", makeRrtConnect);
+namespace {
+
+// The built-ins are there from the first use on: a function-local static is initialised once.
+std::map<std::string, PlannerFactory>& registry() {
+  static std::map<std::string, PlannerFactory> r{
+      {"visprm", makeVisibilityPrm}, {"prm", makeBasicPrm}, {"rrtconnect", makeRrtConnect}};
+  return r;
 }
 
+}  // namespace
+
 void registerPlanner(const std::string& name, PlannerFactory factory) {
-  registerBuiltins();
   registry()[name] = std::move(factory);
 }
 
 std::vector<std::string> plannerNames() {
-  registerBuiltins();
   std::vector<std::string> r;
   for (const auto& [n, f] : registry()) r.push_back(n);
   return r;
@@ -193,7 +184,6 @@ std::vector<std::string> plannerNames() {
 
 std::unique_ptr<Planner> makePlanner(const std::string& name, Space& space, std::uint64_t seed,
                                      const PlannerOptions& options) {
-  registerBuiltins();
   auto it = registry().find(name);
   if (it == registry().end()) {
     std::string known;

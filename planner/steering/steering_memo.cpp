@@ -29,35 +29,20 @@ std::unique_ptr<PlanarPath> SteeringMemo::steer(const PlanarConfig& from, const 
   const std::array<long long, 3> key{std::llround((c * dx + s * dy) / r), std::llround((-s * dx + c * dy) / r),
                                      std::llround(wrapAngle(to.theta - from.theta) / r)};
   std::shared_ptr<const PlanarPath> local;
-  {
-    std::lock_guard lock(mutex_);
-    const auto it = paths_.find(key);
-    if (it != paths_.end()) {
-      ++hits_;
-      local = it->second;
-    }
+  if (const auto it = paths_.find(key); it != paths_.end()) {
+    ++hits_;
+    local = it->second;
   }
   if (!local) {
     // Steered from the origin to the rounded goal, so that the path depends on the key alone.
     local = inner_->steer({0, 0, 0}, {static_cast<double>(key[0]) * r, static_cast<double>(key[1]) * r,
                                       static_cast<double>(key[2]) * r});
     if (!local) return nullptr;
-    std::lock_guard lock(mutex_);
     ++misses_;
     if (paths_.size() >= magic::kSteeringMemoSize) paths_.clear();
     paths_.emplace(key, local);
   }
   return std::make_unique<MovedPath>(std::move(local), from);
-}
-
-std::uint64_t SteeringMemo::hits() const {
-  std::lock_guard lock(mutex_);
-  return hits_;
-}
-
-std::uint64_t SteeringMemo::misses() const {
-  std::lock_guard lock(mutex_);
-  return misses_;
 }
 
 }  // namespace porter::planner

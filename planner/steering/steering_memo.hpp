@@ -7,7 +7,6 @@
 #include <array>
 #include <unordered_map>
 #include <memory>
-#include <mutex>
 
 #include "planner/steering/local_path.hpp"
 
@@ -41,18 +40,17 @@ private:
 };
 
 /// Wraps a steering method that commutes with rigid motions of the plane and remembers its paths by the goal in
-/// the start's frame. Thread-safe.
+/// the start's frame. Not for concurrent calls: steer() writes the memory (each reduced system has its own).
 class SteeringMemo final : public PlanarSteering {
 public:
   explicit SteeringMemo(std::unique_ptr<PlanarSteering> inner);
   std::unique_ptr<PlanarPath> steer(const PlanarConfig& from, const PlanarConfig& to) const override;
 
-  std::uint64_t hits() const;
-  std::uint64_t misses() const;
+  std::uint64_t hits() const { return hits_; }
+  std::uint64_t misses() const { return misses_; }
 
 private:
   std::unique_ptr<PlanarSteering> inner_;
-  mutable std::mutex mutex_;
   struct KeyHash {
     std::size_t operator()(const std::array<long long, 3>& k) const;
   };

@@ -4,6 +4,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenu>
 #include <QProgressBar>
@@ -246,9 +249,10 @@ private slots:
     QVERIFY(p);
     QVERIFY(!p->attempts().empty());
     const QString log = window_->logPanel()->toPlainText();
-    for (std::size_t i = 0; i < p->attempts().size(); ++i)
-      QVERIFY2(log.contains(QString("Attempt %1: %2").arg(i + 1).arg(QString::fromStdString(p->attempts()[i]))),
-               qPrintable(log));
+    for (std::size_t i = 0; i < p->attempts().size(); ++i) {
+      const QString attempt = QString::fromStdString(describe(p->attempts()[i]));
+      QVERIFY2(log.contains(QString("Attempt %1: %2").arg(i + 1).arg(attempt)), qPrintable(log));
+    }
     QVERIFY(inspector_->doneStage() >= static_cast<int>(Stage::Animate));  // the workout always plans
     QVERIFY(inspector_->tuned());
     QCOMPARE(spy.at(0).at(1).toBool(), inspector_->doneStage() == static_cast<int>(Stage::Tune));
@@ -290,6 +294,47 @@ private slots:
       QVERIFY(inspector_->tuned());
       QVERIFY(panel->button(Stage::Tune)->isEnabled());
     }
+  }
+
+  // Two mannequins of different statures (the columns, the taller carrier first, so that the first mannequin is
+  // not the motion library's): every stage succeeds, and the labels and the log say so.
+  void twoMannequinsLabelsFollowTheLog() {
+    QFile in(sceneFile("columns"));
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QJsonObject scene = QJsonDocument::fromJson(in.readAll()).object();
+    QJsonArray characters = scene["characters"].toArray();
+    QJsonObject first = characters[0].toObject(), second = characters[1].toObject();
+    QVERIFY(first["height"].toDouble() < second["height"].toDouble());
+    const QJsonValue taller = second["height"];
+    second["height"] = first["height"];
+    first["height"] = taller;
+    characters[0] = first;
+    characters[1] = second;
+    scene["characters"] = characters;
+    QTemporaryDir dir;
+    QFile out(dir.filePath("columns.json"));
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(QJsonDocument(scene).toJson());
+    out.close();
+    QVERIFY(window_->openScene(out.fileName()));
+
+    PlanningPanel* panel = inspector_->panel();
+    for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune}) {
+      QVERIFY2(click(s), qPrintable(window_->logPanel()->toPlainText()));
+      QVERIFY2(panel->timeLabel(s)->text().endsWith(" s"), stageName(s));
+      QVERIFY(window_->logPanel()->toPlainText().contains(QString("%1 done").arg(stageName(s))));
+    }
+    // The velocity space is the first mannequin's, from the controller that animated it.
+    QVERIFY(inspector_->velocityView()->numPoints() >= 3);
+    QVERIFY(click(Stage::All));
+    animation::Pipeline* p = inspector_->pipeline();
+    QCOMPARE(p->stage(), animation::PipelineStage::Tuned);
+    QCOMPARE(p->attempts().back().outcome, animation::AttemptOutcome::Tuned);
+    const QString log = window_->logPanel()->toPlainText();
+    QVERIFY2(!log.contains(" failed:"), qPrintable(log));
+    QVERIFY(log.contains("Run all done"));
+    for (Stage s : {Stage::Learn, Stage::Plan, Stage::Animate, Stage::Tune, Stage::All})
+      QVERIFY2(panel->timeLabel(s)->text().endsWith(" s"), stageName(s));
   }
 
   void cancelABuild() {

@@ -7,6 +7,7 @@
 
 #include "animation/generate_animation.hpp"
 #include "animation/grasp_feasibility.hpp"
+#include "animation/locomotion/locomotion_controllers.hpp"
 #include "animation/pipeline.hpp"
 #include "core/error.hpp"
 #include "core/kinematics.hpp"
@@ -219,22 +220,30 @@ struct PlannedOffice {
   }();
 };
 
-TEST(GenerateAnimation, RemembersItsControllersForTheSameLibraryOnly) {
+TEST(GenerateAnimation, PreparedControllersAnimateAsFreshOnes) {
   PlannedOffice office;
   PathPlanning& plan = office.plan;
   ASSERT_TRUE(office.planned) << plan.reason();
   const Trajectory& t = plan.sample();
+  const Character& boy = plan.space().system().character(0);
+  LocomotionControllers controllers(library());
+  EXPECT_EQ(controllers.find(boy), nullptr);
   GenerateReport rep;
-  const Animation a = generateAnimation(plan.space().system(), t, library(), rep);
-  const Animation again = generateAnimation(plan.space().system(), t, library(), rep);
+  const Animation a = generateAnimation(plan.space().system(), t, controllers, rep);
+  const LocomotionController* prepared = controllers.find(boy);
+  ASSERT_NE(prepared, nullptr);
+  const Animation again = generateAnimation(plan.space().system(), t, controllers, rep);
+  EXPECT_EQ(controllers.find(boy), prepared) << "the second call reuses the controller";
+  const Animation fresh = generateAnimation(plan.space().system(), t, library(), rep);
   const Animation other = generateAnimation(plan.space().system(), t, scaledLibrary(library(), 1.02), rep);
   ASSERT_EQ(a.numFrames(), again.numFrames());
   bool differs = false;
   for (int k = 0; k < a.numFrames(); ++k) {
     EXPECT_TRUE(a.characters[0][k] == again.characters[0][k]) << k;
+    EXPECT_TRUE(a.characters[0][k] == fresh.characters[0][k]) << k;
     differs = differs || a.characters[0][k] != other.characters[0][k];
   }
-  EXPECT_TRUE(differs) << "another library must not reuse the first one's controller";
+  EXPECT_TRUE(differs) << "another library walks otherwise";
 }
 
 TEST(GenerateAnimation, StopsWhenAskedAndPipelineKeepsItsLastAnimation) {

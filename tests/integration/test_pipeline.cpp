@@ -105,6 +105,13 @@ TEST(Pipeline, UnreachableGoalFailsClearly) {
   const auto rep = nlohmann::json::parse(readFile(dir + "/out/report.json"));
   EXPECT_FALSE(rep["success"].get<bool>());
   EXPECT_FALSE(rep["reason"].get<std::string>().empty());
+  // Typed: COMPUTEPATH found start and goal apart, the planner's words kept.
+  EXPECT_EQ(rep["failure"]["stage"], "plan") << rep["failure"];
+  EXPECT_EQ(rep["failure"]["kind"], "not_connected") << rep["failure"];
+  EXPECT_EQ(rep["failure"]["path"]["kind"], "not_connected") << rep["failure"];
+  EXPECT_EQ(rep["failure"]["message"], rep["reason"]);
+  ASSERT_EQ(rep["attempts"].size(), 1u);
+  EXPECT_EQ(rep["attempts"][0]["outcome"], "no_path") << rep["attempts"];
   EXPECT_LT(seconds, 300) << "an unreachable goal must end, not hang";
 }
 
@@ -153,8 +160,28 @@ TEST(Pipeline, TuningFailureIsReportedWithItsFrame) {
   EXPECT_FALSE(failed["success"].get<bool>());
   EXPECT_NE(failed["reason"].get<std::string>().find("tuning"), std::string::npos) << failed["reason"];
   EXPECT_GT(failed["residual_collisions"]["after"].get<int>(), 0);
+  // The same, typed: run() gave up on a tuning failure, with the block it concerns.
+  const nlohmann::json& f = failed["failure"];
+  EXPECT_EQ(f["stage"], "run") << f;
+  EXPECT_EQ(f["kind"], "replanning_exhausted") << f;
+  EXPECT_EQ(f["retries"], 0) << f;
+  EXPECT_EQ(f["message"], failed["reason"]) << f;
+  EXPECT_TRUE(f["cause"] == "tuning_failed" || f["cause"] == "still_colliding") << f;
+  if (f["cause"] == "tuning_failed") {
+    EXPECT_EQ(f["character"], "delivery_boy") << f;
+    EXPECT_TRUE(f.contains("chain")) << f;
+    ASSERT_EQ(f["frames"].size(), 2u) << f;
+    EXPECT_LE(f["frames"][0].get<int>(), f["frames"][1].get<int>());
+  }
   ASSERT_EQ(failed["attempts"].size(), 1u);
-  EXPECT_NE(failed["attempts"][0].get<std::string>().find("at frame"), std::string::npos) << failed["attempts"];
+  const nlohmann::json& attempt = failed["attempts"][0];
+  EXPECT_EQ(attempt["outcome"], "tuning_failed") << attempt;
+  const int frame = attempt["failure"]["frame"].get<int>();
+  EXPECT_GE(frame, 0);
+  EXPECT_EQ(attempt["failure"]["stage"], "tune") << attempt;
+  EXPECT_EQ(attempt["failure"]["kind"], f["cause"]) << attempt;
+  EXPECT_EQ(attempt["message"].get<std::string>().rfind("tuning failed at frame " + std::to_string(frame) + ": ", 0), 0u)
+      << attempt;
 }
 
 TEST(Pipeline, TuningFailureRemovesTheEdgeAndReplans) {
