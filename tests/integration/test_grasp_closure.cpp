@@ -246,6 +246,26 @@ TEST(GenerateAnimation, PreparedControllersAnimateAsFreshOnes) {
   EXPECT_TRUE(differs) << "another library walks otherwise";
 }
 
+TEST(Pipeline, OwnsTheControllersItPrepared) {
+  const Scene s = scene("office");
+  PipelineOptions o;
+  o.planning.seed = 1;
+  Pipeline pipe(s, o), other(s, o);
+  EXPECT_EQ(pipe.locomotionController(0), nullptr);
+  pipe.learn();
+  ASSERT_TRUE(pipe.plan()) << pipe.reason();
+  ASSERT_TRUE(pipe.animate()) << pipe.reason();
+  const LocomotionController* prepared = pipe.locomotionController(0);
+  ASSERT_NE(prepared, nullptr);
+  ASSERT_TRUE(pipe.resample(2 * s.parameters.fps));
+  ASSERT_TRUE(pipe.animate()) << pipe.reason();
+  EXPECT_EQ(pipe.locomotionController(0), prepared) << "the next animation reuses it";
+  other.learn();
+  ASSERT_TRUE(other.plan());
+  ASSERT_TRUE(other.animate());
+  EXPECT_NE(other.locomotionController(0), prepared) << "each pipeline has its own";
+}
+
 TEST(GenerateAnimation, StopsWhenAskedAndPipelineKeepsItsLastAnimation) {
   PlannedOffice office;
   const Scene& s = office.s;

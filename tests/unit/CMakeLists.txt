@@ -35,6 +35,7 @@ add_executable(porter_unit_animation
   test_animation_module.cpp
   test_residual_collisions.cpp
   test_tuning.cpp
+  test_pipeline_outcome.cpp
   test_bvh.cpp
   test_bvh_export.cpp
   test_gltf_export.cpp

@@ -218,6 +218,12 @@ TEST(Tuning, LegsThroughAWallFailWithTheFrame) {
     inBlock |= b.chain == Chain::Locomotion && t.report.failedFrame >= b.first && t.report.failedFrame <= b.last;
   EXPECT_TRUE(inBlock) << "failed frame " << t.report.failedFrame;
   EXPECT_EQ(t.report.tunedFrames, 0);  // nothing is tuned when the path itself must change
+  // The typed failure names the block: the walker's legs, frames around the failed one.
+  const CollisionBlock& failed = t.report.failedBlock;
+  EXPECT_EQ(failed.character, 0);
+  EXPECT_EQ(failed.chain, Chain::Locomotion);
+  EXPECT_LE(failed.first, t.report.failedFrame);
+  EXPECT_GE(failed.last, t.report.failedFrame);
 }
 
 TEST(Tuning, BeamTooLowForTheSpineFails) {
@@ -230,6 +236,9 @@ TEST(Tuning, BeamTooLowForTheSpineFails) {
     inBlock |= t.report.failedFrame >= b.first && t.report.failedFrame <= b.last;
   EXPECT_TRUE(inBlock) << "failed frame " << t.report.failedFrame;
   EXPECT_FALSE(t.report.reason.empty());
+  EXPECT_NE(t.report.failedBlock.chain, Chain::Locomotion);
+  EXPECT_LE(t.report.failedBlock.first, t.report.failedFrame);
+  EXPECT_GE(t.report.failedBlock.last, t.report.failedFrame);
 }
 
 TEST(Tuning, SameSeedSameResult) {
