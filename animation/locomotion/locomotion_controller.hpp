@@ -91,7 +91,7 @@ public:
   /// another skeleton or is neither a walk clip_analysis accepts nor standing still.
   LocomotionController(const Character& mannequin, const std::vector<Clip>& clips, const LocomotionOptions& opt = {});
 
-  /// Animates a trajectory. Deterministic; const, so one controller serves several threads.
+  /// Animates a trajectory. Deterministic, and const: the pipeline animates every replanning with one controller.
   LocomotionResult animate(const PlanarTrajectory& trajectory) const;
 
   /// The configuration for a blend at gait phase `phase` (cycles), the root at (x, y, theta) = root; writes

@@ -42,7 +42,7 @@ public:
   /// Builds the triangulation. Throws porter::Error if there is no point or a point is not finite.
   explicit VelocitySpace(std::vector<VelocityPoint> points, const VelocitySpaceOptions& opt = {});
 
-  /// The clips and weights for (v, omega). Allocation-free; safe to call from several threads.
+  /// The clips and weights for (v, omega). Allocation-free and const.
   BlendWeights locate(double v, double omega) const;
 
   int size() const { return static_cast<int>(points_.size()); }
