@@ -60,7 +60,7 @@ public:
   bool run(const planner::StopFn& stop = nullptr, const std::function<void(double)>& progress = nullptr);
 
   PipelineStage stage() const { return stage_; }
-  /// Why the last stage that failed did (kind None before any failure).
+  /// Why the last stage called failed (kind None when it succeeded).
   const Failure& failure() const { return failure_; }
   /// failure() in words.
   std::string reason() const { return describe(failure_); }
