@@ -148,15 +148,19 @@ bool PathPlanning::computePath(const StopFn& userStop) {
   }
   throttle_.poll([this] { return progress(); }, true);
   if (!r.success) {
-    reason_ = endsValid ? describeFailure(r.reason, userStop) : r.reason;
-    if (!space_->isValid(start)) reason_ += ": " + space_->whyInvalid(start);
-    else if (!space_->isValid(goal)) reason_ += ": " + space_->whyInvalid(goal);
+    failure_ = {PathFailureKind::NotConnected, endsValid ? describeFailure(r.reason, userStop) : r.reason, {}};
+    if (!space_->isValid(start)) failure_ = {PathFailureKind::StartInvalid, r.reason, space_->whyInvalid(start)};
+    else if (!space_->isValid(goal)) failure_ = {PathFailureKind::GoalInvalid, r.reason, space_->whyInvalid(goal)};
+    else if (userStop && userStop()) failure_.kind = PathFailureKind::Stopped;
+    else if (budget_.limit() > 0 && budget_.expired()) failure_.kind = PathFailureKind::TimedOut;
+    reason_ = describe(failure_);
     times_.path = secondsSince(t0);
     return false;
   }
   raw_.waypoints = r.waypoints;
   rawNodes_ = r.nodes;
   smooth_ = shortcut(*space_, raw_, smoothRng_, options_.shortcutIterations);
+  failure_ = {};
   reason_.clear();
   times_.path = secondsSince(t0);
   return true;

@@ -62,6 +62,7 @@ TEST(CliBudget, TimeLimitEndsAnUnsolvableSceneWithWhatWasTriedAndProgress) {
   EXPECT_NE(reason.find("time limit (2.5 s)"), std::string::npos) << reason;
   EXPECT_NE(reason.find("components"), std::string::npos) << reason;
   EXPECT_NE(reason.find("lattice expansions"), std::string::npos) << reason;
+  EXPECT_EQ(rep["failure"]["kind"], "timed_out") << rep["failure"].dump();
   // Stage I stopped at the limit, not minutes later (loose: the last local path under way finishes first).
   const double stageOne = rep["stages"]["learn"]["seconds"].get<double>() + rep["stages"]["path"]["seconds"].get<double>();
   EXPECT_LT(stageOne, 2.5 + 2.0);
