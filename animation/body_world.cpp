@@ -71,19 +71,14 @@ BodyWorld::BodyWorld(const Scene& scene, CollisionWorld* environment)
     placed_.push_back(Placement{VecX(), Data(m), std::vector<char>(m.numJoints(), 0), {}});
     frames_.emplace_back();
   }
-  // A grasping hand touches the object by design, and so does the end of its forearm: the forearm's capsule
-  // reaches the wrist centre, which sits a hand's half-thickness (1.5 cm) off the held surface, less than the
-  // capsule's radius, whatever the arm does short of an extreme wrist bend.
+  // The body holding each grasp frame (the hand, the gripper) touches the object by design; every other body,
+  // the forearm included, counts against it as against the environment.
   for (const Grasp& g : scene.object.grasps) {
     const int c = characterIndex(scene, g.character);
     const Arm* arm = c >= 0 ? findArm(*scene.characters[c].character, g.arm) : nullptr;
     if (!arm) continue;
     const Model& m = scene.characters[c].character->model;
-    const int hand = m.frames()[arm->effector].body;
-    world_->ignorePair(groups_[c][hand], object_);
-    const int forearm = m.joint(hand).parent;
-    if (scene.characters[c].character->kind == CharacterKind::Mannequin && forearm >= 0)
-      world_->ignorePair(groups_[c][forearm], object_);
+    world_->ignorePair(groups_[c][m.frames()[arm->effector].body], object_);
   }
   // Until placed through this class, a group may be anywhere.
   groupBox_.assign(world_->numGroups(), {Vec3::Constant(-1e300), Vec3::Constant(1e300)});

@@ -36,6 +36,9 @@ struct Item {
 /// glTF (Y up) to Porter (Z up): the inverse of C = (x, y, z) -> (x, z, -y).
 Vec3 toPorter(const Vec3& g) { return Vec3(g.x(), -g.z(), g.y()); }
 
+/// Words that name a hand or a gripper in a body's name.
+constexpr const char* kHandWords[] = {"hand", "gripper", "finger"};
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -75,8 +78,7 @@ Pose extrasPose(const nlohmann::json& j, const GltfDocument& doc, const std::str
 }
 
 struct GraspInfo {
-  std::string node;                   ///< the body holding the grasp frame
-  std::vector<std::string> touching;  ///< bodies touching the object by design (the node among them)
+  std::string node;  ///< the body holding the grasp frame: the only one that may touch the object
   bool hasFrames = false;
   Pose inBody = Pose::Identity(), inObject = Pose::Identity();
 };
@@ -85,6 +87,7 @@ struct GraspInfo {
 
 VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
   if (!(opt.tolerance >= 0)) throw Error("verify: the tolerance must be a non-negative number of metres");
+  if (!(opt.graspTolerance >= 0)) throw Error("verify: the grasp tolerance must be a non-negative number of metres");
   const int sceneIndex = doc.findScene(opt.scene);
   if (sceneIndex < 0)
     throw Error(doc.file, "/scenes", "no scene named \"" + opt.scene + "\" (export with the collision scene)");
@@ -179,12 +182,14 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
   rep.characters = static_cast<int>(characters.size());
   auto poseAt = [&](const Item& it, int f) -> const Pose& { return it.poses[it.poses.size() == 1 ? 0 : f]; };
 
-  // Grasps: from the exporter's extras, else from body names.
+  // Grasps, from the exporter's extras: the body holding each grasp frame is the one body that may touch the
+  // object. A file without them exempts nothing.
   const Item* object = nullptr;
   for (const Item& it : items)
     if (it.kind == Kind::Object) object = &it;
   std::vector<GraspInfo> grasps;
   bool keepHorizontal = false;
+  rep.graspSource = "none";
   if (object) {
     const nlohmann::json& ex = doc.nodes[object->node].extras;
     const std::string where = "/nodes/" + std::to_string(object->node) + "/extras/porter";
@@ -198,19 +203,16 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
         const std::string gw = where + "/grasps/" + std::to_string(k);
         if (!g.is_object() || !g.contains("node") || !g["node"].is_string())
           throw Error(doc.file, gw + "/node", "expected the grasping body's node name");
+        if (g.contains("touching"))
+          throw Error(doc.file, gw + "/touching",
+                      "not accepted: the one body that may touch the object is the grasp's \"node\", the body "
+                      "holding the grasp frame; a list of exempt bodies is not taken from the file");
         GraspInfo info;
         info.node = g["node"].get<std::string>();
-        info.touching = {info.node};
-        if (g.contains("touching")) {
-          if (!g["touching"].is_array()) throw Error(doc.file, gw + "/touching", "expected an array of node names");
-          for (const auto& t : g["touching"]) {
-            if (!t.is_string()) throw Error(doc.file, gw + "/touching", "expected node names");
-            info.touching.push_back(t.get<std::string>());
-          }
-        }
-        for (const std::string& name : info.touching)
-          if (std::none_of(items.begin(), items.end(), [&](const Item& it) { return it.name == name; }))
-            throw Error(doc.file, gw, "no collision node named \"" + name + "\"");
+        const auto body = std::find_if(items.begin(), items.end(), [&](const Item& it) { return it.name == info.node; });
+        if (body == items.end()) throw Error(doc.file, gw + "/node", "no collision node named \"" + info.node + "\"");
+        if (body->kind != Kind::Body)
+          throw Error(doc.file, gw + "/node", "\"" + info.node + "\" is not a character's body (collision/<character>/<body>)");
         if (g.contains("in_body") || g.contains("in_object")) {
           info.inBody = extrasPose(g.value("in_body", nlohmann::json()), doc, gw + "/in_body");
           info.inObject = extrasPose(g.value("in_object", nlohmann::json()), doc, gw + "/in_object");
@@ -222,27 +224,19 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
         if (!p["keep_horizontal"].is_boolean()) throw Error(doc.file, where + "/keep_horizontal", "expected a boolean");
         keepHorizontal = p["keep_horizontal"].get<bool>();
       }
-    } else {
-      rep.graspSource = "names";
-      for (const Item& it : items) {
-        if (it.kind != Kind::Body) continue;
-        const std::string body = lower(it.name.substr(it.name.rfind('/') + 1));
-        for (const char* word : {"hand", "gripper", "finger"})
-          if (body.find(word) != std::string::npos) {
-            grasps.push_back({it.name, {it.name}});
-            break;
-          }
-      }
     }
-  } else {
-    rep.graspSource = "none";
   }
-  std::set<std::string> graspBodies;
-  for (const GraspInfo& g : grasps) graspBodies.insert(g.touching.begin(), g.touching.end());
-  rep.graspBodies.assign(graspBodies.begin(), graspBodies.end());
+  std::set<std::string> holding;
+  for (const GraspInfo& g : grasps) holding.insert(g.node);
+  rep.graspBodies.assign(holding.begin(), holding.end());
 
-  // The pairs, fixed over the frames; the excluded grasp contacts apart.
-  std::vector<std::pair<int, int>> pairs, allowed;
+  // The pairs, fixed over the frames, each with the depth it may reach: the holding bodies against the object
+  // the grasp allowance, every other pair the tolerance.
+  struct Pair {
+    int i, j;
+    double allowed;
+  };
+  std::vector<Pair> pairs;
   for (int i = 0; i < int(items.size()); ++i)
     for (int j = i + 1; j < int(items.size()); ++j) {
       const Item &a = items[i], &b = items[j];
@@ -250,43 +244,69 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
       if (envA && envB) continue;
       if (a.kind == Kind::Body && b.kind == Kind::Body && a.character == b.character) continue;
       const Item& other = a.kind == Kind::Object ? b : a;
-      if ((a.kind == Kind::Object || b.kind == Kind::Object) && other.kind == Kind::Body && graspBodies.count(other.name)) {
-        allowed.emplace_back(a.kind == Kind::Object ? i : j, a.kind == Kind::Object ? j : i);
-        continue;
-      }
+      const bool held = (a.kind == Kind::Object || b.kind == Kind::Object) && holding.count(other.name) > 0;
+      const double allowed = held ? std::max(opt.graspTolerance, opt.tolerance) : opt.tolerance;
       // The environment item first, then the object, in the report.
-      if (envB || (b.kind == Kind::Object && !envA)) pairs.emplace_back(j, i);
-      else pairs.emplace_back(i, j);
+      if (envB || (b.kind == Kind::Object && !envA)) pairs.push_back({j, i, allowed});
+      else pairs.push_back({i, j, allowed});
     }
 
+  // Every pair whose boxes meet is measured to the bottom (not only past its allowance), for the deepest contact
+  // per pair; a sample deeper than the allowance is an intersection.
   std::set<int> badFrames;
   std::vector<Box3> boxes(items.size());
+  std::map<std::pair<int, int>, VerifyReport::PairContact> contacts;
   for (int f = 0; f < rep.frames; ++f) {
     for (std::size_t i = 0; i < items.size(); ++i) boxes[i] = transformedBox(items[i].solid->bounds(), poseAt(items[i], f));
-    for (const auto& [i, j] : pairs) {
-      if (!boxes[i].intersects(boxes[j])) continue;
+    for (const Pair& pr : pairs) {
+      if (!boxes[pr.i].intersects(boxes[pr.j])) continue;
       ++rep.pairTests;
       const Penetration p =
-          penetration(*items[i].solid, poseAt(items[i], f), *items[j].solid, poseAt(items[j], f), opt.tolerance);
-      if (p.depth <= opt.tolerance) continue;
-      rep.intersections.push_back({f, times[f], items[i].name, items[j].name, p.depth, toPorter(p.point)});
+          penetration(*items[pr.i].solid, poseAt(items[pr.i], f), *items[pr.j].solid, poseAt(items[pr.j], f), 0);
+      if (p.depth <= 0) continue;
+      VerifyReport::PairContact& c = contacts[{pr.i, pr.j}];
+      if (c.frames++ == 0) {
+        c.a = items[pr.i].name;
+        c.b = items[pr.j].name;
+        c.allowed = pr.allowed;
+      }
+      if (p.depth > c.maxDepth) c.maxDepth = p.depth, c.deepestFrame = f;
+      if (p.depth <= pr.allowed) continue;
+      ++c.framesOver;
+      rep.intersections.push_back({f, times[f], items[pr.i].name, items[pr.j].name, p.depth, toPorter(p.point)});
       rep.maxDepth = std::max(rep.maxDepth, p.depth);
       badFrames.insert(f);
     }
   }
   rep.intersectingFrames = static_cast<int>(badFrames.size());
-  for (const auto& [o, body] : allowed) {
-    VerifyReport::Allowed a;
-    a.node = items[body].name;
-    for (int f = 0; f < rep.frames; ++f) {
-      const Penetration p =
-          penetration(*items[o].solid, poseAt(items[o], f), *items[body].solid, poseAt(items[body], f), opt.tolerance);
-      if (p.depth <= opt.tolerance) continue;
-      ++a.frames;
-      a.maxDepth = std::max(a.maxDepth, p.depth);
+  for (auto& [key, c] : contacts) rep.contacts.push_back(std::move(c));
+
+  // Hands and grippers (by their names: nothing else in the file says what a body is for) that come to rest on the
+  // object, within the grasp allowance of its surface or inside it, without holding a grasp frame.
+  if (object)
+    for (const Item& it : items) {
+      if (it.kind != Kind::Body || holding.count(it.name)) continue;
+      const std::string body = lower(it.name.substr(it.name.rfind('/') + 1));
+      if (std::none_of(std::begin(kHandWords), std::end(kHandWords),
+                       [&](const char* w) { return body.find(w) != std::string::npos; }))
+        continue;
+      VerifyReport::LooseHand h;
+      h.node = it.name;
+      h.minGap = opt.graspTolerance;
+      for (int f = 0; f < rep.frames; ++f) {
+        double gap = surfaceGap(*it.solid, poseAt(it, f), *object->solid, poseAt(*object, f), opt.graspTolerance);
+        if (gap >= opt.graspTolerance &&
+            penetration(*object->solid, poseAt(*object, f), *it.solid, poseAt(it, f), 0).depth > 0)
+          gap = 0;  // inside, with no vertex near the other surface
+        if (gap >= opt.graspTolerance) continue;
+        if (h.frames++ == 0) h.first = f;
+        h.last = f;
+        h.minGap = std::min(h.minGap, gap);
+      }
+      for (const VerifyReport::PairContact& c : rep.contacts)
+        if (c.b == it.name && c.a == object->name) h.maxDepth = c.maxDepth;
+      if (h.frames > 0) rep.looseHands.push_back(h);
     }
-    rep.allowedContacts.push_back(a);
-  }
 
   // Closure of every grasp and the object's tilt, where the exporter wrote what they need.
   if (object) {

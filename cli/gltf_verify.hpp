@@ -3,11 +3,14 @@
 // that looks for intersections in its "collision" scene, from the file alone.
 //
 // Pairs checked on every key time of animation 0: every environment item against every body and the object;
-// bodies of different characters against each other; every body against the object, except a grasping body
-// (the bodies the object node's extras.porter.grasps name as touching it by design: Porter's rule is the hand and a
-// mannequin's forearm; for files without extras, bodies whose names say hand, gripper or finger). Those excluded
-// contacts are measured too and reported apart. Bodies of one character are not checked against each other: self-collision between
-// non-adjacent bodies is Porter's own residual-collision pass (§5.3), and adjacent bodies overlap by design.
+// bodies of different characters against each other; every body against the object. The one body allowed to touch
+// the object is the body holding a grasp frame, as the object node's extras.porter.grasps name it ("node"), and
+// only to the grasp allowance (2 mm); every other body, a forearm as much as a head, counts against the object as
+// against the environment. A file without grasps exempts nothing, and a list of exempt bodies ("touching") is
+// refused. Bodies of one character are not checked against each other: self-collision between non-adjacent bodies
+// is Porter's own residual-collision pass (§5.3), and adjacent bodies overlap by design.
+// Every pair is measured to its deepest contact, and a hand or gripper that rests on the object (or enters it)
+// without holding a grasp frame is reported.
 // When the object node's extras carry the grasp frames, the grasp closure (distance between the hand's grasp frame
 // and the object's grasp point) is measured on every frame too, and so is the object's tilt when it must stay
 // horizontal.
@@ -19,7 +22,8 @@
 namespace porter::cli {
 
 struct VerifyOptions {
-  double tolerance = 1e-3;  ///< metres: intersections and closure errors at or under it pass
+  double tolerance = 1e-3;       ///< metres: intersections and closure errors at or under it pass
+  double graspTolerance = 2e-3;  ///< metres a body holding a grasp frame may reach into the object
   std::string scene = "collision";
 };
 
@@ -46,16 +50,25 @@ struct VerifyReport {
   std::size_t environmentTriangles = 0;
   int openParts = 0;  ///< connected parts that are not watertight (checked only against closed ones)
   std::vector<std::string> openNodes;  ///< the nodes that have such parts
-  std::string graspSource;                  ///< "extras", "names" or "none"
-  std::vector<std::string> graspBodies;     ///< node names excluded against the object
-  /// The excluded (body, object) pairs are still measured, for information: frames over the tolerance and the
-  /// deepest, per body. They never make the file unclean.
-  struct Allowed {
-    std::string node;
-    int frames = 0;
+  std::string graspSource;               ///< "extras" (the exporter's grasps) or "none"
+  std::vector<std::string> graspBodies;  ///< the bodies holding a grasp frame: allowed graspTolerance into the object
+  /// Every pair that came into contact (any depth): over how many frames, how deep at worst, and how many frames
+  /// went past the depth the pair is allowed (an intersection each).
+  struct PairContact {
+    std::string a, b;  ///< as in Intersection
+    double allowed = 0;
+    int frames = 0, framesOver = 0, deepestFrame = 0;
     double maxDepth = 0;
   };
-  std::vector<Allowed> allowedContacts;
+  std::vector<PairContact> contacts;
+  /// A hand or gripper (named so) that holds no grasp frame yet comes within graspTolerance of the object or
+  /// enters it: frames [first, last], the smallest gap (0 when inside) and the deepest contact.
+  struct LooseHand {
+    std::string node;
+    int frames = 0, first = 0, last = 0;
+    double minGap = 0, maxDepth = 0;
+  };
+  std::vector<LooseHand> looseHands;
   long pairTests = 0;                       ///< node pairs whose boxes overlapped and were tested, over all frames
   std::vector<Intersection> intersections;  ///< every (frame, pair) deeper than the tolerance
   int intersectingFrames = 0;

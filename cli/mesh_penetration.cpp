@@ -418,4 +418,26 @@ Penetration penetration(const Solid& a, const Pose& ta, const Solid& b, const Po
   return best;
 }
 
+double surfaceGap(const Solid& a, const Pose& ta, const Solid& b, const Pose& tb, double bound) {
+  Box3 wa = transformedBox(a.bounds(), ta);
+  wa.min().array() -= bound;
+  wa.max().array() += bound;
+  if (!wa.intersects(transformedBox(b.bounds(), tb))) return bound;
+  double best = bound;
+  // The vertices of `from` (moved into `to`'s frame by m) against the surface of `to`.
+  auto against = [&](const SolidPart& from, const Pose& m, const SolidPart& to) {
+    for (const Vec3& v : from.vertices) {
+      const Vec3 p = m * v;
+      if (to.closed && to.bounds.contains(p) && to.contains(p)) return false;
+      best = std::min(best, to.tree.distance(p, best));
+    }
+    return true;
+  };
+  const Pose aToB = tb.inverse() * ta, bToA = aToB.inverse();
+  for (const auto& pa : a.parts())
+    for (const auto& pb : b.parts())
+      if (!against(*pa, aToB, *pb) || !against(*pb, bToA, *pa)) return 0;
+  return best;
+}
+
 }  // namespace porter::cli

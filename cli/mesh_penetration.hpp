@@ -92,6 +92,11 @@ struct Penetration {
 /// than `tolerance` are not searched further, so a result at or under the tolerance reads as 0.
 Penetration penetration(const Solid& a, const Pose& ta, const Solid& b, const Pose& tb, double tolerance);
 
+/// Distance between the surfaces of solid a at pose ta and solid b at tb, over the vertices of each against the
+/// other's triangles (an upper bound where two edges pass closest); 0 when a vertex of one is inside the other;
+/// `bound` when nothing is closer than `bound`.
+double surfaceGap(const Solid& a, const Pose& ta, const Solid& b, const Pose& tb, double bound);
+
 /// The axis-aligned box of `box` moved by `pose`.
 Box3 transformedBox(const Box3& box, const Pose& pose);
 

@@ -1,4 +1,4 @@
-// porter verify FILE.glb|DIR [--tolerance M] [--json FILE]: an independent check of an exported animation, from the
+// porter verify FILE.glb|DIR [--tolerance M] [--grasp-tolerance M] [--json FILE]: an independent check of an exported animation, from the
 // file alone (cli/gltf_verify.hpp says what is checked). Exit status 0 when clean, 5 when anything intersects
 // deeper than the tolerance, a grasp does not close or the object tilts.
 #include <chrono>
@@ -33,9 +33,10 @@ std::string mm(double metres) {
 }  // namespace
 
 int runVerify(const std::vector<std::string>& args) {
-  Options o(args, "porter verify FILE.glb|DIR [--tolerance METRES] [--json FILE]");
+  Options o(args, "porter verify FILE.glb|DIR [--tolerance METRES] [--grasp-tolerance METRES] [--json FILE]");
   VerifyOptions opt;
   opt.tolerance = o.number("--tolerance", opt.tolerance);
+  opt.graspTolerance = o.number("--grasp-tolerance", opt.graspTolerance);
   const std::string jsonPath = o.value("--json", "");
   std::string file = o.positional("the GLB file");
   o.finish();
@@ -49,6 +50,8 @@ int runVerify(const std::vector<std::string>& args) {
   }
   if (!(opt.tolerance >= 0) || !std::isfinite(opt.tolerance))
     throw Error("--tolerance must be a non-negative number of metres");
+  if (!(opt.graspTolerance >= 0) || !std::isfinite(opt.graspTolerance))
+    throw Error("--grasp-tolerance must be a non-negative number of metres");
 
   const auto t0 = std::chrono::steady_clock::now();
   const GltfDocument doc = readGlbFile(file);
@@ -78,16 +81,25 @@ int runVerify(const std::vector<std::string>& args) {
     p.last = i.frame;
     if (i.depth > p.deepest) p.deepest = i.depth, p.deepestFrame = i.frame;
   }
-  if (!pairs.empty()) std::cout << "by pair:\n";
+  // Every pair in contact, deepest first: the shallow ones too, and the holding bodies within their allowance.
+  std::vector<VerifyReport::PairContact> contacts = rep.contacts;
+  std::stable_sort(contacts.begin(), contacts.end(),
+                   [](const auto& x, const auto& y) { return x.maxDepth > y.maxDepth; });
+  if (!contacts.empty()) std::cout << "deepest contact per pair:\n";
   shown = 0;
-  for (const auto& [names, p] : pairs) {
+  for (const VerifyReport::PairContact& c : contacts) {
     if (shown++ == kLinesShown) {
-      std::cout << "  ... and " << pairs.size() - kLinesShown << " more pairs\n";
+      std::cout << "  ... and " << contacts.size() - kLinesShown << " more pairs in contact\n";
       break;
     }
-    std::cout << "  " << names.first << " x " << names.second << ": " << p.frames << " frames in " << p.first << "-"
-              << p.last << ", deepest " << mm(p.deepest) << " at frame " << p.deepestFrame << "\n";
+    std::cout << "  " << c.a << " x " << c.b << ": " << mm(c.maxDepth) << " at frame " << c.deepestFrame << ", "
+              << c.frames << " frames in contact, " << c.framesOver << " over " << mm(c.allowed)
+              << (c.framesOver ? "  (COUNTED)" : "") << "\n";
   }
+  for (const VerifyReport::LooseHand& h : rep.looseHands)
+    std::cout << "hand not holding a grasp on the object: " << h.node << " in frames " << h.first << "-" << h.last
+              << " (" << h.frames << " frames), gap down to " << mm(h.minGap) << ", deepest " << mm(h.maxDepth)
+              << "\n";
   shown = 0;
   for (const ClosureError& c : rep.closureErrors) {
     if (shown++ == kLinesShown) {
@@ -100,7 +112,7 @@ int runVerify(const std::vector<std::string>& args) {
   std::cout << "verify " << file << ": " << rep.frames << " frames, " << rep.environmentNodes << " environment items ("
             << rep.environmentTriangles << " triangles), " << rep.bodyNodes << " bodies of " << rep.characters
             << " characters" << (rep.object ? ", the object" : "") << "; " << rep.pairTests << " pair tests; "
-            << "grasping bodies from " << rep.graspSource << ": " << rep.graspBodies.size() << "\n";
+            << "bodies holding a grasp (from " << rep.graspSource << "): " << rep.graspBodies.size() << "\n";
   if (rep.openParts > 0) {
     std::cout << "warning: " << rep.openParts << " mesh parts are not watertight; they are checked only against "
               << "closed ones:";
@@ -113,10 +125,15 @@ int runVerify(const std::vector<std::string>& args) {
                                                 std::to_string(rep.intersectingFrames) + " frames, deepest " +
                                                 mm(rep.maxDepth))
             << "\n";
-  for (const VerifyReport::Allowed& a : rep.allowedContacts)
-    if (a.frames > 0)
-      std::cout << "  excluded grasp contact " << a.node << " x collision/object: " << a.frames
-                << " frames over the tolerance, deepest " << mm(a.maxDepth) << " (not counted)\n";
+  std::cout << "  holding bodies against the object, allowed " << mm(opt.graspTolerance) << ":";
+  if (rep.graspBodies.empty()) std::cout << " none (no grasps in the file: nothing is exempt)";
+  for (const std::string& n : rep.graspBodies) {
+    double deepest = 0;
+    for (const VerifyReport::PairContact& c : rep.contacts)
+      if (c.b == n && c.a == "collision/object") deepest = c.maxDepth;
+    std::cout << " " << n << " " << mm(deepest) << ";";
+  }
+  std::cout << "\n";
   if (rep.closureChecked)
     std::cout << "  grasp closure: max " << mm(rep.maxClosureDistance) << ", "
               << rep.maxClosureAngle * 180 / kPi << " deg" << (rep.closureErrors.empty() ? "" : "  (OVER TOLERANCE)")
@@ -144,15 +161,27 @@ int runVerify(const std::vector<std::string>& args) {
     j["open_parts"] = rep.openParts;
     j["open_nodes"] = rep.openNodes;
     j["pair_tests"] = rep.pairTests;
-    j["excluded"] = {{"grasp_source", rep.graspSource},
-                     {"grasp_bodies", rep.graspBodies},
-                     {"grasp_contacts", [&] {
-                        nlohmann::json a = nlohmann::json::array();
-                        for (const VerifyReport::Allowed& c : rep.allowedContacts)
-                          a.push_back({{"node", c.node}, {"frames_over_tolerance", c.frames}, {"max_depth_m", c.maxDepth}});
-                        return a;
-                      }()},
-                     {"same_character", "not checked here: self-collision is Porter's residual-collision pass"}};
+    j["grasp_tolerance_m"] = opt.graspTolerance;
+    j["grasps"] = {{"source", rep.graspSource},
+                   {"holding_bodies", rep.graspBodies},
+                   {"same_character", "not checked here: self-collision is Porter's residual-collision pass"}};
+    auto& contactList = j["contacts"] = nlohmann::json::array();
+    for (const VerifyReport::PairContact& c : rep.contacts)
+      contactList.push_back({{"a", c.a},
+                             {"b", c.b},
+                             {"allowed_m", c.allowed},
+                             {"frames", c.frames},
+                             {"frames_over", c.framesOver},
+                             {"max_depth_m", c.maxDepth},
+                             {"deepest_frame", c.deepestFrame}});
+    auto& loose = j["loose_hands"] = nlohmann::json::array();
+    for (const VerifyReport::LooseHand& h : rep.looseHands)
+      loose.push_back({{"node", h.node},
+                       {"frames", h.frames},
+                       {"first", h.first},
+                       {"last", h.last},
+                       {"min_gap_m", h.minGap},
+                       {"max_depth_m", h.maxDepth}});
     int env = 0, bodies = 0, object = 0;
     auto& list = j["intersections"]["list"] = nlohmann::json::array();
     for (const Intersection& i : rep.intersections) {

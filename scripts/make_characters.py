@@ -114,8 +114,14 @@ def mannequin():
         j(f"{p}_shoulder", "spherical", f"{p}_clavicle", f"{p}_upperarm",
           origin((0, s * (shoulder_y - 0.03), -0.03), limb_frame_rpy(side)), "grasp",
           [twist_lo, D(-80), flex_lo], [twist_hi, D(40), flex_hi], collision=[capsule_along_x(0.05, upper_arm - 0.1, 0.05)])
+        # The forearm's capsule ends wrist_gap short of the wrist centre. That centre sits the hand's half-thickness
+        # (1.5 cm) off a held surface, less than the capsule's radius: a capsule reaching it stands 2.5 cm into
+        # whatever the palm holds. The last few centimetres, where a real forearm narrows to the wrist, are the
+        # hand's; stage I's grasp filter keeps a capsule of its own over them off the environment.
+        forearm_r, wrist_gap = 0.04, 0.05
         j(f"{p}_elbow", "revolute", f"{p}_upperarm", f"{p}_forearm", origin((upper_arm, 0, 0)), "grasp",
-          [0.0], [D(145)], axis=[0, 0, -s], collision=[capsule_along_x(0.04, forearm - 0.08, 0.04)])
+          [0.0], [D(145)], axis=[0, 0, -s],
+          collision=[capsule_along_x(forearm_r, forearm - 2 * forearm_r - wrist_gap, forearm_r)])
         pron_lo, pron_hi = D(-85), D(85)
         j(f"{p}_wrist", "spherical", f"{p}_forearm", f"{p}_hand", origin((forearm, 0, 0)), "grasp",
           [pron_lo, D(-70), D(-30) if side > 0 else D(-40)], [pron_hi, D(70), D(40) if side > 0 else D(30)],

@@ -439,8 +439,8 @@ std::vector<std::uint8_t> encodeGlb(const Scene& scene, const Animation& anim, c
       t.nodes.push_back(b.node("collision/object", cmesh, t.poses.front()));
       collisionRoots.push_back(t.nodes.back());
       // For checkers that read only the file (porter verify): which body holds each grasp, and the grasp frame in
-      // that body and in the object (glTF axes), so that closure can be measured and the hand left out against
-      // the object.
+      // that body and in the object (glTF axes), so that closure can be measured. The holding body is the only one
+      // that may touch the object; a checker derives that from here, not from a list of bodies.
       Json grasps = Json::array();
       for (const Grasp& g : scene.object.grasps) {
         const int c = characterIndex(scene, g.character);
@@ -449,17 +449,10 @@ std::vector<std::uint8_t> encodeGlb(const Scene& scene, const Animation& anim, c
         const Model& m = scene.characters[c].character->model;
         const Frame& effector = m.frames()[arm->effector];
         const GltfPose inBody = toGltf(effector.placement), inObject = toGltf(g.frame);
-        // The bodies that touch the object by design, as BodyWorld leaves them out: the hand, and a mannequin's
-        // forearm, whose capsule reaches the wrist centre just off the held surface.
         const std::string prefix = "collision/" + g.character + "/";
-        Json touching = Json::array({prefix + m.body(effector.body).name});
-        const int forearm = m.joint(effector.body).parent;
-        if (scene.characters[c].character->kind == CharacterKind::Mannequin && forearm >= 0)
-          touching.push_back(prefix + m.body(forearm).name);
         grasps.push_back(Json{{"character", g.character},
                               {"arm", g.arm},
                               {"node", prefix + m.body(effector.body).name},
-                              {"touching", std::move(touching)},
                               {"in_body", {{"translation", vec(inBody.t)}, {"rotation", quat(inBody.q)}}},
                               {"in_object", {{"translation", vec(inObject.t)}, {"rotation", quat(inObject.q)}}}});
       }
