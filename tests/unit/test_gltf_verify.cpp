@@ -1,7 +1,8 @@
 // `porter verify`'s checker on small scenes built in code and exported with encodeGlb: a box through a wall is
 // found at exactly the frames where it overlaps, with the right depth; touching within the tolerance is clean;
-// containment and edge-across-edge crossings are found; grasping hands are left out against the object, bodies of
-// one character are not paired, closure and the object's tilt are measured from the file's extras.
+// containment and edge-across-edge crossings are found; only the body holding a grasp frame may touch the object
+// (2 mm), a forearm in it counts, a hand resting on it without a grasp is reported, bodies of one character are not
+// paired, closure and the object's tilt are measured from the file's extras.
 #include "cli/gltf_verify.hpp"
 
 #include <gtest/gtest.h>
@@ -265,62 +266,176 @@ TEST(GltfVerify, BodiesOfDifferentCharactersArePaired) {
   }
 }
 
-TEST(GltfVerify, GraspingHandIsLeftOutAndClosureIsMeasured) {
+namespace {
+
+/// The mannequin with its right arm straight out in front at shoulder height, and a plate held flat on the right
+/// palm (the grasp frame on its top face, `behind` metres of it back from the grip along the hand, towards the
+/// wrist and the forearm). The forearm's capsule stands 2.5 cm proud of the palm: a plate reaching back under it
+/// meets it.
+struct Held {
+  Scene scene;
+  Animation anim;
+  Pose grip;  ///< the right grip frame, world
+  std::string hand, forearm, otherHand;  ///< node names
+};
+
+Held plateOnThePalm(double behind, int frames = 2) {
+  Held h;
   Posed p = mannequinScene();
   const Character& ch = *p.scene.characters.front().character;
+  const Model& m = ch.model;
+  VecX q = ch.rest;
+  const Joint& shoulder = m.joint(bodyIndex(m, "r_upperarm"));
+  q.segment<3>(shoulder.idxQ) = Vec3(0, 0, kPi / 2);  // flexed forward
+  q[m.joint(bodyIndex(m, "r_forearm")).idxQ] = 0;     // the elbow straight
+  Data d(m);
+  forwardKinematics(m, d, q);
   const Arm* arm = findArm(ch, "right");
-  ASSERT_NE(arm, nullptr);
-  const int hand = ch.model.frames()[arm->effector].body;
-  Data d(ch.model);
-  forwardKinematics(ch.model, d, ch.rest);
-  const Pose grip = framePose(ch.model, d, arm->effector);
-  // The object centred on the grip, so that it overlaps the hand; the grasp frame is the object's centre.
+  h.grip = framePose(m, d, arm->effector);
+  const double front = 0.1, half = (front + behind) / 2, thick = 0.02;
+  setObject(p.scene, Vec3(half, 0.05, thick));
   Grasp g;
   g.character = "alice";
   g.arm = "right";
+  g.frame = makePose(Vec3(half - front, 0, thick));  // on the top face; the palm presses along the grip's -z
   p.scene.object.grasps = {g};
-  const std::string handNode = "collision/alice/" + ch.model.body(hand).name;
-  const Animation held = restAnimation(p.scene, {grip, grip * makePose(Vec3(0.006, 0, 0))});
+  const Pose object = h.grip * g.frame.inverse();
+  h.anim = objectAnimation(std::vector<Pose>(frames, object));
+  h.anim.characters.emplace_back(frames, q);
+  h.scene = std::move(p.scene);
+  h.hand = "collision/alice/r_hand";
+  h.forearm = "collision/alice/r_forearm";
+  h.otherHand = "collision/alice/l_hand";
+  return h;
+}
 
-  VerifyReport r = verify(p.scene, held);
+VerifyReport verifyHeld(const Held& h) { return verifyGltf(parseGlb(animation::encodeGlb(h.scene, h.anim))); }
+
+/// The grasp frame moved by `dz` along its normal (negative: into the plate), the plate following.
+void press(Held& h, double dz) {
+  h.scene.object.grasps[0].frame.translation().z() += dz;
+  for (Pose& o : h.anim.object) o = h.grip * h.scene.object.grasps[0].frame.inverse();
+}
+
+bool found(const VerifyReport& r, const std::string& node) {
+  for (const Intersection& i : r.intersections)
+    if (i.a == "collision/object" && i.b == node) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(GltfVerify, TheHoldingHandAloneMayTouchTheObjectUpToTheGraspAllowance) {
+  // The plate ends 2.5 cm behind the wrist: the hand lies flat on it, nothing else touches.
+  Held h = plateOnThePalm(0.1);
+  ASSERT_GT(h.grip.translation().x(), 0.5) << "the arm reaches forward";
+  VerifyReport r = verifyHeld(h);
   EXPECT_EQ(r.graspSource, "extras");
-  // Porter's rule, written by the exporter: the hand and a mannequin's forearm touch the object by design.
-  const std::string forearmNode = "collision/alice/" + ch.model.body(ch.model.joint(hand).parent).name;
-  EXPECT_EQ(r.graspBodies, (std::vector<std::string>{forearmNode, handNode}));
-  for (const Intersection& i : r.intersections) EXPECT_NE(i.b, handNode) << "frame " << i.frame;
-  // ... and are still measured, apart: the hand is inside the object on both frames.
-  ASSERT_EQ(r.allowedContacts.size(), 2u);
-  for (const VerifyReport::Allowed& a : r.allowedContacts)
-    if (a.node == handNode) {
-      EXPECT_EQ(a.frames, 2);
-      EXPECT_GT(a.maxDepth, 0.01);
+  EXPECT_EQ(r.graspBodies, std::vector<std::string>{h.hand}) << "the body holding the grasp frame, nothing else";
+  for (const Intersection& i : r.intersections) ADD_FAILURE() << i.a << " x " << i.b << ": " << i.depth;
+  EXPECT_TRUE(r.clean());
+  EXPECT_TRUE(r.looseHands.empty());
+
+  // Pressed 1.5 mm into the plate the holding hand is within its 2 mm, and its contact is reported; 4 mm in, it
+  // counts.
+  press(h, -0.0015);
+  r = verifyHeld(h);
+  EXPECT_TRUE(r.clean());
+  bool contact = false;
+  for (const VerifyReport::PairContact& c : r.contacts)
+    if (c.a == "collision/object" && c.b == h.hand) {
+      contact = true;
+      EXPECT_NEAR(c.maxDepth, 0.0015, 1e-4);
+      EXPECT_EQ(c.frames, 2);
+      EXPECT_EQ(c.framesOver, 0);
+      EXPECT_DOUBLE_EQ(c.allowed, 2e-3);
     }
+  EXPECT_TRUE(contact) << "the deepest contact of every pair, under its allowance too";
+  press(h, -0.0025);
+  r = verifyHeld(h);
+  EXPECT_TRUE(found(r, h.hand)) << "deeper than the grasp allowance";
+  EXPECT_NEAR(r.maxDepth, 0.004, 1e-4);
+  EXPECT_FALSE(r.clean());
+}
+
+TEST(GltfVerify, AForearmInsideTheObjectCountsWhenTheGraspNamesTheHand) {
+  // The plate reaches 25 cm back along the hand, under the forearm, which sits 2.5 cm into it.
+  const Held h = plateOnThePalm(0.25);
+  const VerifyReport r = verifyHeld(h);
+  EXPECT_EQ(r.graspBodies, std::vector<std::string>{h.hand});
+  EXPECT_TRUE(found(r, h.forearm));
+  EXPECT_FALSE(found(r, h.hand));
+  double deepest = 0;
+  for (const Intersection& i : r.intersections)
+    if (i.b == h.forearm) deepest = std::max(deepest, i.depth);
+  EXPECT_NEAR(deepest, 0.025, 2e-3) << "the capsule's radius less the hand's half-thickness";
+  EXPECT_EQ(r.intersectingFrames, 2);
+  EXPECT_FALSE(r.clean());
+  bool perPair = false;
+  for (const VerifyReport::PairContact& c : r.contacts)
+    if (c.b == h.forearm) perPair = c.framesOver == 2 && std::abs(c.maxDepth - deepest) < 1e-12;
+  EXPECT_TRUE(perPair);
+}
+
+TEST(GltfVerify, AHandOnTheObjectWithoutAGraspIsReported) {
+  // The grasp is the left hand's, which is nowhere near: the right hand rests on the plate holding nothing.
+  Held h = plateOnThePalm(0.1);
+  h.scene.object.grasps[0].arm = "left";
+  VerifyReport r = verifyHeld(h);
+  EXPECT_EQ(r.graspBodies, std::vector<std::string>{h.otherHand});
+  ASSERT_EQ(r.looseHands.size(), 1u);
+  EXPECT_EQ(r.looseHands[0].node, h.hand);
+  EXPECT_EQ(r.looseHands[0].frames, 2);
+  EXPECT_LT(r.looseHands[0].minGap, 1e-4) << "resting on the top face";
+
+  // Without grasps in the file nothing is exempt: the right hand 4 mm into the plate counts, and is reported.
+  h.scene.object.grasps[0].arm = "right";
+  press(h, -0.004);
+  h.scene.object.grasps.clear();
+  r = verifyHeld(h);
+  EXPECT_TRUE(r.graspBodies.empty());
+  EXPECT_FALSE(r.closureChecked);
+  EXPECT_TRUE(found(r, h.hand));
+  ASSERT_EQ(r.looseHands.size(), 1u);
+  EXPECT_EQ(r.looseHands[0].minGap, 0);
+  EXPECT_NEAR(r.looseHands[0].maxDepth, 0.004, 1e-4);
+}
+
+TEST(GltfVerify, ClosureIsMeasuredFromTheGraspFrames) {
+  Held h = plateOnThePalm(0.1);
+  h.anim.object[1] = h.anim.object[1] * makePose(Vec3(0.006, 0, 0));  // 6 mm along the plate on frame 1
+  const VerifyReport r = verifyHeld(h);
   ASSERT_TRUE(r.closureChecked);
   // Frame 0 closes exactly (float32 keys); frame 1 is 6 mm open.
   ASSERT_EQ(r.closureErrors.size(), 1u);
   EXPECT_EQ(r.closureErrors[0].frame, 1);
+  EXPECT_EQ(r.closureErrors[0].node, h.hand);
   EXPECT_NEAR(r.closureErrors[0].distance, 0.006, 1e-5);
   EXPECT_NEAR(r.maxClosureDistance, 0.006, 1e-5);
   EXPECT_FALSE(r.clean());
-
-  // Without the grasp, the hand inside the object is reported.
-  p.scene.object.grasps.clear();
-  r = verify(p.scene, held);
-  EXPECT_TRUE(r.graspBodies.empty());
-  EXPECT_FALSE(r.closureChecked);
-  bool handFound = false;
-  for (const Intersection& i : r.intersections) handFound |= i.a == "collision/object" && i.b == handNode;
-  EXPECT_TRUE(handFound);
 }
 
-TEST(GltfVerify, WithoutExtrasHandsAreRecognisedByName) {
-  Posed p = mannequinScene();
-  std::vector<std::uint8_t> glb = animation::encodeGlb(p.scene, restAnimation(p.scene, {makePose(Vec3(5, 5, 1))}));
-  GltfDocument d = parseGlb(glb);
+TEST(GltfVerify, AListOfExemptBodiesIsRefusedAndNamesExemptNothing) {
+  const Held h = plateOnThePalm(0.25);
+  GltfDocument d = parseGlb(animation::encodeGlb(h.scene, h.anim), "held.glb");
+  // An exporter that lists the forearm as touching by design: refused, the file and the JSON path named.
+  for (GltfNode& n : d.nodes)
+    if (n.name == "collision/object") n.extras["porter"]["grasps"][0]["touching"] = {h.forearm};
+  try {
+    verifyGltf(d);
+    ADD_FAILURE() << "a touching list was accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("held.glb"), std::string::npos) << what;
+    EXPECT_NE(what.find("/grasps/0/touching"), std::string::npos) << what;
+  }
+  // Without extras no body is exempt, whatever its name: the hand is not left out for being called one.
   for (GltfNode& n : d.nodes) n.extras = nullptr;
   const VerifyReport r = verifyGltf(d);
-  EXPECT_EQ(r.graspSource, "names");
-  EXPECT_EQ(r.graspBodies, (std::vector<std::string>{"collision/alice/l_hand", "collision/alice/r_hand"}));
+  EXPECT_EQ(r.graspSource, "none");
+  EXPECT_TRUE(r.graspBodies.empty());
+  EXPECT_TRUE(found(r, h.forearm));
+  EXPECT_FALSE(r.looseHands.empty()) << "the hand on the plate holds nothing the file says";
 }
 
 TEST(GltfVerify, TiltOfAHorizontalObjectIsMeasured) {
