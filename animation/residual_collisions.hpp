@@ -28,7 +28,8 @@ struct ResidualReport {
 };
 
 /// Checks every frame: every body of every character and the object against the environment, characters against
-/// each other and the object (but a grasping hand with its object), and non-adjacent bodies of one character.
+/// each other and the object (all but the body holding a grasp frame: a forearm in the object counts), and
+/// non-adjacent bodies of one character.
 ResidualReport findResidualCollisions(BodyWorld& world, const Animation& anim);
 /// The same per-frame check on frames [first, last] only (inclusive), in frame order.
 std::vector<ChainCollision> collisionsInFrames(BodyWorld& world, const Animation& anim, int first, int last);

@@ -2,6 +2,7 @@
 // plan's own closure figure, and its exit status says whether the file is clean. Broken input is refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -23,9 +24,21 @@ TEST(CliVerify, ChecksEveryFrameOfTheWorkoutAnimation) {
   EXPECT_EQ(v["nodes"]["environment"], 40) << "every environment item of the workout scene";
   EXPECT_TRUE(v["nodes"]["object"].get<bool>());
   EXPECT_GT(v["pair_tests"].get<long>(), 0);
-  EXPECT_EQ(v["excluded"]["grasp_source"], "extras") << "the exporter names the grasping bodies";
-  EXPECT_EQ(v["excluded"]["grasp_bodies"].size(), 5u) << "two hands and their forearms, a gripper";
-  EXPECT_EQ(v["excluded"]["grasp_contacts"].size(), 5u) << "measured apart";
+  EXPECT_EQ(v["grasps"]["source"], "extras") << "the exporter writes each grasp's holding body and frame";
+  EXPECT_EQ(v["grasps"]["holding_bodies"],
+            (nlohmann::json{"collision/athlete/l_hand", "collision/athlete/r_hand", "collision/robot/wrist_3_link"}))
+      << "the two hands and the gripper's link, and no forearm";
+  EXPECT_DOUBLE_EQ(v["grasp_tolerance_m"].get<double>(), 2e-3);
+  // The deepest contact of every pair in contact; only the holding bodies may reach 2 mm into the object.
+  for (const auto& c : v["contacts"]) {
+    EXPECT_GE(c["max_depth_m"].get<double>(), 0);
+    EXPECT_LE(c["frames_over"].get<int>(), c["frames"].get<int>());
+    const bool held = c["a"] == "collision/object" &&
+                      std::find(v["grasps"]["holding_bodies"].begin(), v["grasps"]["holding_bodies"].end(), c["b"]) !=
+                          v["grasps"]["holding_bodies"].end();
+    EXPECT_DOUBLE_EQ(c["allowed_m"].get<double>(), held ? 2e-3 : 1e-3) << c["a"] << " x " << c["b"];
+  }
+  EXPECT_TRUE(v["loose_hands"].empty()) << "every hand on the board holds it";
   // Closure measured from the file agrees with the plan's own figure.
   ASSERT_TRUE(v["closure"]["checked"].get<bool>());
   EXPECT_NEAR(v["closure"]["max_m"].get<double>(), rep["closure_error_max_m"].get<double>(), 1e-5);

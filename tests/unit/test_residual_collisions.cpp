@@ -1,9 +1,11 @@
-// Residual collisions (§5.3) on a scene built in code: a mannequin standing by a low bar, its head in the bar
-// on some frames only; the detector labels the chain and groups contiguous frames into blocks.
+// Residual collisions (§5.3) on scenes built in code: a mannequin standing by a low bar, its head in the bar
+// on some frames only; the detector labels the chain and groups contiguous frames into blocks. A forearm in the
+// object it holds is a collision like any other.
 #include <gtest/gtest.h>
 
 #include "animation/residual_collisions.hpp"
 #include "core/character.hpp"
+#include "core/kinematics.hpp"
 #include "core/scene_check.hpp"
 
 using namespace porter;
@@ -139,4 +141,71 @@ TEST(ResidualCollisions, RememberedFramePlacementsAnswerAsFreshOnes) {
   }
   EXPECT_GT(differ, 5);  // the head met the bar on some visits and not on others
   EXPECT_LT(differ, 115);
+}
+
+namespace {
+
+// A mannequin with its right arm straight out in front, a plate flat on its right palm holding the grasp frame,
+// reaching `behind` metres back from the grip along the hand (the wrist is 7.5 cm back); no environment.
+struct HeldPlate {
+  Scene scene;
+  Animation anim;
+};
+
+HeldPlate plateOnThePalm(double behind) {
+  HeldPlate h;
+  Scene& s = h.scene;
+  s.name = "held plate";
+  s.characters.push_back({"walker", "mannequin", 0, nullptr, ""});
+  s.start.bases.push_back(Vec3::Zero());
+  s.goal.bases.push_back(Vec3::Zero());
+  const double front = 0.1, half = (front + behind) / 2, thick = 0.02;
+  s.object.name = "plate";
+  s.object.shapes.push_back(Primitive::box(Vec3(half, 0.05, thick)));
+  s.object.grasps.push_back({"walker", "right", makePose(Vec3(half - front, 0, thick))});  // on its top face
+  loadSceneAssets(s);
+  const Character& ch = *s.characters[0].character;
+  const Model& m = ch.model;
+  VecX q = ch.rest;
+  q.segment<3>(m.joint(m.jointIndex("r_shoulder")).idxQ) = Vec3(0, 0, kPi / 2);  // flexed forward
+  q[m.joint(m.jointIndex("r_elbow")).idxQ] = 0;
+  Data d(m);
+  forwardKinematics(m, d, q);
+  const Pose object = framePose(m, d, findArm(ch, "right")->effector) * s.object.grasps[0].frame.inverse();
+  h.anim.characters.resize(1);
+  for (int k = 0; k < 4; ++k) {
+    h.anim.characters[0].push_back(q);
+    h.anim.object.push_back(object);
+    h.anim.times.push_back(k / 25.0);
+    h.anim.segment.push_back(0);
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST(ResidualCollisions, AForearmInTheHeldObjectIsAGraspCollision) {
+  // The plate ends 2.5 cm behind the wrist: the hand lies on it by design, and nothing else touches it.
+  {
+    const HeldPlate h = plateOnThePalm(0.1);
+    BodyWorld world(h.scene);
+    EXPECT_TRUE(findResidualCollisions(world, h.anim).collisions.empty());
+  }
+  // Reaching back under the forearm, it meets the forearm's capsule on every frame: the grasp chain's, one block,
+  // though the grasp names the hand.
+  const HeldPlate h = plateOnThePalm(0.25);
+  BodyWorld world(h.scene);
+  const ResidualReport r = findResidualCollisions(world, h.anim);
+  EXPECT_EQ(r.collidingFrames, 4);
+  ASSERT_EQ(r.blocks.size(), 1u);
+  EXPECT_EQ(r.blocks[0].chain, Chain::Grasp);
+  EXPECT_EQ(r.blocks[0].first, 0);
+  EXPECT_EQ(r.blocks[0].last, 3);
+  const Model& m = h.scene.characters[0].character->model;
+  world.placeFrame(h.anim, 0);
+  EXPECT_TRUE(world.world().collides(world.group(0, m.bodyIndex("r_forearm")), world.objectGroup()));
+  EXPECT_FALSE(world.world().pairIgnored(world.group(0, m.bodyIndex("r_forearm")), world.objectGroup()));
+  EXPECT_TRUE(world.world().pairIgnored(world.group(0, m.bodyIndex("r_hand")), world.objectGroup()))
+      << "the holding hand alone is left out against its object";
+  EXPECT_FALSE(world.world().pairIgnored(world.group(0, m.bodyIndex("l_hand")), world.objectGroup()));
 }

@@ -1,6 +1,7 @@
 // TUNING (§5.3) on scenes built in code, where tuning is needed: a mannequin carrying a tray walks under a low
 // beam (its head hits it: the spine and head bend), past a post at elbow height (the arm chain swivels its elbow
-// away), and through a wall at knee height (locomotion: tuning must fail and say where).
+// away), with a lug of the tray under its forearm (the same), and through a wall at knee height (locomotion: tuning
+// must fail and say where).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -205,6 +206,43 @@ TEST(Tuning, ElbowAgainstAPostSwivelsAway) {
   // The arm leaves and regains its posture without a jump. The swivel moves at most maxJointSpeed; the joint
   // angles follow it through the IK, so their speed bound is looser (about twice).
   EXPECT_LE(speedExcess(t.tuned, t.original, coordsOf(m, DofGroup::Grasp)), 2.5 * TuningOptions{}.maxJointSpeed);
+}
+
+TEST(Tuning, ForearmInTheCarriedObjectSwivelsOut) {
+  // A lug on the tray, under the right forearm near the elbow as the plain carry holds it (1 cm into the capsule):
+  // a collision of the forearm with the object it carries, which the right hand holds. Detected on the grasp chain
+  // and tuned like any other: the elbow swivels off it.
+  const Scene plain = carryScene({});
+  const Animation carry = carryAlongX(plain, 1);
+  const Model& m = plain.characters[0].character->model;
+  Data d(m);
+  forwardKinematics(m, d, carry.characters[0][0]);
+  const int forearm = m.bodyIndex("r_forearm");
+  const Vec3 onAxis = d.bodyPoses[forearm] * Vec3(0.08, 0, 0);
+  const double lug = 0.015;
+  const Vec3 at = carry.object[0].inverse() * (onAxis - Vec3(0, 0, 0.04 + lug - 0.01));
+
+  Tuned t;
+  t.scene = carryScene({});
+  t.scene.object.shapes.push_back(Primitive::box(Vec3::Constant(lug), makePose(at)));
+  loadSceneAssets(t.scene);
+  t.original = carryAlongX(t.scene, 40);
+  t.tuned = t.original;
+  BodyWorld world(t.scene);
+  t.before = findResidualCollisions(world, t.tuned);
+  ASSERT_EQ(t.before.collidingFrames, 40) << "the lug rides with the tray: every frame";
+  for (const CollisionBlock& b : t.before.blocks) EXPECT_EQ(b.chain, Chain::Grasp);
+  world.placeFrame(t.tuned, 0);
+  EXPECT_TRUE(world.world().collides(world.group(0, forearm), world.objectGroup()));
+  t.report = tuneAnimation(world, t.tuned, t.before, 7);
+  t.after = findResidualCollisions(world, t.tuned);
+  ASSERT_TRUE(t.report.success) << t.report.reason;
+  EXPECT_TRUE(t.after.collisions.empty());
+  for (int k = 0; k < t.tuned.numFrames(); ++k) {
+    EXPECT_LE(closureError(t.scene, t.tuned, k), 1e-3) << "frame " << k;
+    world.placeFrame(t.tuned, k);
+    EXPECT_FALSE(world.world().collides(world.group(0, forearm), world.objectGroup())) << "frame " << k;
+  }
 }
 
 TEST(Tuning, LegsThroughAWallFailWithTheFrame) {
