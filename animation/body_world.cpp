@@ -1,7 +1,9 @@
 #include "animation/body_world.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
+#include "core/error.hpp"
 #include "core/kinematics.hpp"
 
 namespace porter::animation {
@@ -10,6 +12,22 @@ namespace {
 
 // Metres added to a body's bounds: touching counts as contact, and rounding must not cull a pair that touches.
 constexpr double kBoxSlack = 1e-3;
+// Metres the body holding a grasp frame may reach into the object at its grasp.
+constexpr double kGraspAllowance = 2e-3;
+
+// How deep the body holding grasp `g` (frame `effector` of the character's model) sits in the object when the grasp
+// closes: it is rigid with the object then, so this is the scene's, once for the whole animation.
+double holdingDepth(const Scene& scene, const Grasp& g, const Model& m, const Frame& effector) {
+  CollisionWorld probe;
+  probe.finalize();
+  const GroupId object = probe.addGroup(scene.object.collisionShapes, "object");
+  const GroupId hand = probe.addGroup(m.body(effector.body).collision, "holding body");
+  probe.setPose(object, Pose::Identity());
+  probe.setPose(hand, g.frame * effector.placement.inverse());
+  double depth = 0;
+  for (const Contact& c : probe.allContacts()) depth = std::max(depth, c.depth);
+  return depth;
+}
 
 }  // namespace
 
@@ -78,7 +96,16 @@ BodyWorld::BodyWorld(const Scene& scene, CollisionWorld* environment)
     const Arm* arm = c >= 0 ? findArm(*scene.characters[c].character, g.arm) : nullptr;
     if (!arm) continue;
     const Model& m = scene.characters[c].character->model;
-    world_->ignorePair(groups_[c][m.frames()[arm->effector].body], object_);
+    const Frame& effector = m.frames()[arm->effector];
+    const double depth = holdingDepth(scene, g, m, effector);
+    if (depth > kGraspAllowance) {
+      char mm[32];
+      std::snprintf(mm, sizeof mm, "%.1f mm", depth * 1e3);
+      throw Error("grasp of " + g.character + "/" + g.arm + ": its " + m.body(effector.body).name + " sits " + mm +
+                  " inside the object at the grasp frame, more than the 2 mm a holding body may reach (move the "
+                  "frame out along its z)");
+    }
+    world_->ignorePair(groups_[c][effector.body], object_);
   }
   // Until placed through this class, a group may be anywhere.
   groupBox_.assign(world_->numGroups(), {Vec3::Constant(-1e300), Vec3::Constant(1e300)});

@@ -5,6 +5,7 @@
 
 #include "animation/residual_collisions.hpp"
 #include "core/character.hpp"
+#include "core/error.hpp"
 #include "core/kinematics.hpp"
 #include "core/scene_check.hpp"
 
@@ -208,4 +209,22 @@ TEST(ResidualCollisions, AForearmInTheHeldObjectIsAGraspCollision) {
   EXPECT_TRUE(world.world().pairIgnored(world.group(0, m.bodyIndex("r_hand")), world.objectGroup()))
       << "the holding hand alone is left out against its object";
   EXPECT_FALSE(world.world().pairIgnored(world.group(0, m.bodyIndex("l_hand")), world.objectGroup()));
+}
+
+TEST(ResidualCollisions, AHoldingHandDeepInTheObjectIsRefused) {
+  // The body holding a grasp frame is left out against the object only while its grasp keeps it within 2 mm.
+  HeldPlate h = plateOnThePalm(0.1);
+  Scene& s = h.scene;
+  s.object.grasps[0].frame.translation().z() -= 0.0015;
+  EXPECT_NO_THROW(BodyWorld{s});
+  s.object.grasps[0].frame.translation().z() -= 0.0025;  // 4 mm in
+  try {
+    BodyWorld world(s);
+    ADD_FAILURE() << "a hand 4 mm into its object was accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("walker/right"), std::string::npos) << what;
+    EXPECT_NE(what.find("r_hand"), std::string::npos) << what;
+    EXPECT_NE(what.find("4.0 mm"), std::string::npos) << what;
+  }
 }
