@@ -31,6 +31,26 @@ double holdingDepth(const Scene& scene, const Grasp& g, const Model& m, const Fr
 
 }  // namespace
 
+void checkHoldingBodies(const Scene& scene) {
+  for (std::size_t k = 0; k < scene.object.grasps.size(); ++k) {
+    const Grasp& g = scene.object.grasps[k];
+    const int c = characterIndex(scene, g.character);
+    const Arm* arm = c >= 0 && scene.characters[c].character ? findArm(*scene.characters[c].character, g.arm) : nullptr;
+    if (!arm) continue;
+    const Model& m = scene.characters[c].character->model;
+    const Frame& effector = m.frames()[arm->effector];
+    const double depth = holdingDepth(scene, g, m, effector);
+    if (depth > kGraspAllowance) {
+      char mm[32];
+      std::snprintf(mm, sizeof mm, "%.1f mm", depth * 1e3);
+      throw Error(scene.sourceFile, "/object/grasps/" + std::to_string(k),
+                  "the grasp of " + g.character + "/" + g.arm + " puts its " + m.body(effector.body).name + " " + mm +
+                      " inside the object, more than the 2 mm a holding body may reach (move the frame out along "
+                      "its z)");
+    }
+  }
+}
+
 BodyWorld::BodyWorld(const Scene& scene) : BodyWorld(scene, nullptr) {}
 
 BodyWorld::BodyWorld(const Scene& scene, CollisionWorld& environment) : BodyWorld(scene, &environment) {}
@@ -96,17 +116,9 @@ BodyWorld::BodyWorld(const Scene& scene, CollisionWorld* environment)
     const Arm* arm = c >= 0 ? findArm(*scene.characters[c].character, g.arm) : nullptr;
     if (!arm) continue;
     const Model& m = scene.characters[c].character->model;
-    const Frame& effector = m.frames()[arm->effector];
-    const double depth = holdingDepth(scene, g, m, effector);
-    if (depth > kGraspAllowance) {
-      char mm[32];
-      std::snprintf(mm, sizeof mm, "%.1f mm", depth * 1e3);
-      throw Error("grasp of " + g.character + "/" + g.arm + ": its " + m.body(effector.body).name + " sits " + mm +
-                  " inside the object at the grasp frame, more than the 2 mm a holding body may reach (move the "
-                  "frame out along its z)");
-    }
-    world_->ignorePair(groups_[c][effector.body], object_);
+    world_->ignorePair(groups_[c][m.frames()[arm->effector].body], object_);
   }
+  checkHoldingBodies(scene);  // and only within the grasp allowance
   // Until placed through this class, a group may be anywhere.
   groupBox_.assign(world_->numGroups(), {Vec3::Constant(-1e300), Vec3::Constant(1e300)});
   skip_.assign(world_->numGroups(), 0);

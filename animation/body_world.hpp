@@ -14,6 +14,11 @@ namespace porter::animation {
 /// The behaviour chain a body belongs to (§4.2); the object counts with the grasp chain (§5.3).
 using Chain = DofGroup;
 
+/// Throws porter::Error when the body holding a grasp frame sits more than 2 mm inside the object at that grasp
+/// (it is rigid with the object while the grasp holds, so this is the scene's to fix). BodyWorld leaves that body
+/// out against the object, and checks this first.
+void checkHoldingBodies(const Scene& scene);
+
 class BodyWorld {
 public:
   /// scene: with assets loaded; kept by reference. The whole environment.

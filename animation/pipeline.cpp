@@ -15,6 +15,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 Pipeline::Pipeline(const Scene& scene, PipelineOptions options) : scene_(scene), options_(std::move(options)) {
+  checkHoldingBodies(scene_);  // before planning, not after: a grasp with its hand inside the object is the scene's
   planning_ = std::make_unique<planner::PathPlanning>(scene_, options_.planning);
   if (options_.graspFeasibility && !options_.planning.configurationFilter) {
     library_ = loadLibrary(options_.motions);

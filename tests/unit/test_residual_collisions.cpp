@@ -223,6 +223,7 @@ TEST(ResidualCollisions, AHoldingHandDeepInTheObjectIsRefused) {
     ADD_FAILURE() << "a hand 4 mm into its object was accepted";
   } catch (const Error& e) {
     const std::string what = e.what();
+    EXPECT_NE(what.find("/object/grasps/0"), std::string::npos) << what;
     EXPECT_NE(what.find("walker/right"), std::string::npos) << what;
     EXPECT_NE(what.find("r_hand"), std::string::npos) << what;
     EXPECT_NE(what.find("4.0 mm"), std::string::npos) << what;
