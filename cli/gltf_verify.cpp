@@ -30,6 +30,7 @@ struct Item {
   std::string character;          ///< bodies: the character instance name
   std::shared_ptr<const Solid> solid;
   bool moving = false;            ///< its world transform changes over the frames
+  bool effector = false;          ///< bodies: carries an arm's grasp frame (extras.porter.effectors)
   std::vector<Pose> poses;        ///< per frame (a single identity for baked static items)
 };
 
@@ -135,6 +136,13 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
                  it.name.find('/', 10) + 1 < it.name.size()) {
         it.kind = Kind::Body;
         it.character = it.name.substr(10, it.name.find('/', 10) - 10);
+        const nlohmann::json& ex = doc.nodes[n].extras;
+        if (ex.is_object() && ex.contains("porter") && ex["porter"].is_object() && ex["porter"].contains("effectors")) {
+          if (!ex["porter"]["effectors"].is_array())
+            throw Error(doc.file, "/nodes/" + std::to_string(n) + "/extras/porter/effectors",
+                        "expected an array of the grasp frames the body carries");
+          it.effector = !ex["porter"]["effectors"].empty();
+        }
       } else {
         throw Error(doc.file, "/nodes/" + std::to_string(n),
                     "collision node \"" + it.name +
@@ -281,14 +289,14 @@ VerifyReport verifyGltf(const GltfDocument& doc, const VerifyOptions& opt) {
   rep.intersectingFrames = static_cast<int>(badFrames.size());
   for (auto& [key, c] : contacts) rep.contacts.push_back(std::move(c));
 
-  // Hands and grippers (by their names: nothing else in the file says what a body is for) that come to rest on the
-  // object, within the grasp allowance of its surface or inside it, without holding a grasp frame.
+  // Hands and grippers (bodies carrying an arm's grasp frame, or named so) that come to rest on the object, within
+  // the grasp allowance of its surface or inside it, without holding a grasp frame.
   if (object)
     for (const Item& it : items) {
       if (it.kind != Kind::Body || holding.count(it.name)) continue;
       const std::string body = lower(it.name.substr(it.name.rfind('/') + 1));
-      if (std::none_of(std::begin(kHandWords), std::end(kHandWords),
-                       [&](const char* w) { return body.find(w) != std::string::npos; }))
+      if (!it.effector && std::none_of(std::begin(kHandWords), std::end(kHandWords),
+                                       [&](const char* w) { return body.find(w) != std::string::npos; }))
         continue;
       VerifyReport::LooseHand h;
       h.node = it.name;

@@ -61,8 +61,9 @@ struct VerifyReport {
     double maxDepth = 0;
   };
   std::vector<PairContact> contacts;
-  /// A hand or gripper (named so) that holds no grasp frame yet comes within graspTolerance of the object or
-  /// enters it: frames [first, last], the smallest gap (0 when inside) and the deepest contact.
+  /// A hand or gripper (a body whose node's extras.porter.effectors lists an arm's grasp frame, or one named hand,
+  /// gripper or finger) that holds no grasp yet comes within graspTolerance of the object or enters it: frames
+  /// [first, last], the smallest gap (0 when inside) and the deepest contact.
   struct LooseHand {
     std::string node;
     int frames = 0, first = 0, last = 0;

@@ -419,6 +419,17 @@ std::vector<std::uint8_t> encodeGlb(const Scene& scene, const Animation& anim, c
       if (opt.collision) {
         t.nodes.push_back(b.node("collision/" + name, meshOf(true), t.poses.front()));
         collisionRoots.push_back(t.nodes.back());
+        // A body carrying an arm's grasp frame says so, whether it holds a grasp or not: a checker then knows a
+        // hand or gripper resting on the object without a grasp. It exempts nothing.
+        Json effectors = Json::array();
+        for (const Arm& arm : ch.arms)
+          if (m.frames()[arm.effector].body == k) {
+            const GltfPose p = toGltf(m.frames()[arm.effector].placement);
+            effectors.push_back(Json{{"arm", arm.name},
+                                     {"in_body", {{"translation", vec(p.t)}, {"rotation", quat(p.q)}}}});
+          }
+        if (!effectors.empty())
+          b.doc["nodes"][t.nodes.back()]["extras"] = Json{{"porter", {{"effectors", std::move(effectors)}}}};
       }
     }
     for (Track& t : bodyTracks) tracks.push_back(std::move(t));

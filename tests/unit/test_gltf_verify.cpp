@@ -387,6 +387,17 @@ TEST(GltfVerify, AHandOnTheObjectWithoutAGraspIsReported) {
   EXPECT_EQ(r.looseHands[0].node, h.hand);
   EXPECT_EQ(r.looseHands[0].frames, 2);
   EXPECT_LT(r.looseHands[0].minGap, 1e-4) << "resting on the top face";
+  // The exporter marks the bodies carrying an arm's grasp frame: a gripper's link is known by that, not its name.
+  GltfDocument d = parseGlb(animation::encodeGlb(h.scene, h.anim));
+  for (GltfNode& n : d.nodes)
+    if (n.name == h.hand) {
+      ASSERT_TRUE(n.extras["porter"]["effectors"].is_array());
+      EXPECT_EQ(n.extras["porter"]["effectors"][0]["arm"], "right");
+      n.name = "collision/alice/wrist_3_link";
+    }
+  r = verifyGltf(d);
+  ASSERT_EQ(r.looseHands.size(), 1u);
+  EXPECT_EQ(r.looseHands[0].node, "collision/alice/wrist_3_link");
 
   // Without grasps in the file nothing is exempt: the right hand 4 mm into the plate counts, and is reported.
   h.scene.object.grasps[0].arm = "right";
