@@ -30,6 +30,13 @@ std::string mm(double metres) {
   return b;
 }
 
+// Contacts far under a millimetre (a hand flush on its object, float32 keys) still show.
+std::string fineMm(double metres) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f mm", metres * 1e3);
+  return b;
+}
+
 }  // namespace
 
 int runVerify(const std::vector<std::string>& args) {
@@ -92,13 +99,13 @@ int runVerify(const std::vector<std::string>& args) {
       std::cout << "  ... and " << contacts.size() - kLinesShown << " more pairs in contact\n";
       break;
     }
-    std::cout << "  " << c.a << " x " << c.b << ": " << mm(c.maxDepth) << " at frame " << c.deepestFrame << ", "
+    std::cout << "  " << c.a << " x " << c.b << ": " << fineMm(c.maxDepth) << " at frame " << c.deepestFrame << ", "
               << c.frames << " frames in contact, " << c.framesOver << " over " << mm(c.allowed)
               << (c.framesOver ? "  (COUNTED)" : "") << "\n";
   }
   for (const VerifyReport::LooseHand& h : rep.looseHands)
     std::cout << "hand not holding a grasp on the object: " << h.node << " in frames " << h.first << "-" << h.last
-              << " (" << h.frames << " frames), gap down to " << mm(h.minGap) << ", deepest " << mm(h.maxDepth)
+              << " (" << h.frames << " frames), gap down to " << fineMm(h.minGap) << ", deepest " << fineMm(h.maxDepth)
               << "\n";
   shown = 0;
   for (const ClosureError& c : rep.closureErrors) {
@@ -131,7 +138,7 @@ int runVerify(const std::vector<std::string>& args) {
     double deepest = 0;
     for (const VerifyReport::PairContact& c : rep.contacts)
       if (c.b == n && c.a == "collision/object") deepest = c.maxDepth;
-    std::cout << " " << n << " " << mm(deepest) << ";";
+    std::cout << " " << n << " " << fineMm(deepest) << ";";
   }
   std::cout << "\n";
   if (rep.closureChecked)
