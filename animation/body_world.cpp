@@ -1,7 +1,9 @@
 #include "animation/body_world.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
+#include "core/error.hpp"
 #include "core/kinematics.hpp"
 
 namespace porter::animation {
@@ -10,8 +12,44 @@ namespace {
 
 // Metres added to a body's bounds: touching counts as contact, and rounding must not cull a pair that touches.
 constexpr double kBoxSlack = 1e-3;
+// Metres the body holding a grasp frame may reach into the object at its grasp.
+constexpr double kGraspAllowance = 2e-3;
+
+// How deep the body holding grasp `g` (frame `effector` of the character's model) sits in the object when the grasp
+// closes: it is rigid with the object then, so this is the scene's, once for the whole animation.
+double holdingDepth(const Scene& scene, const Grasp& g, const Model& m, const Frame& effector) {
+  CollisionWorld probe;
+  probe.finalize();
+  const GroupId object = probe.addGroup(scene.object.collisionShapes, "object");
+  const GroupId hand = probe.addGroup(m.body(effector.body).collision, "holding body");
+  probe.setPose(object, Pose::Identity());
+  probe.setPose(hand, g.frame * effector.placement.inverse());
+  double depth = 0;
+  for (const Contact& c : probe.allContacts()) depth = std::max(depth, c.depth);
+  return depth;
+}
 
 }  // namespace
+
+void checkHoldingBodies(const Scene& scene) {
+  for (std::size_t k = 0; k < scene.object.grasps.size(); ++k) {
+    const Grasp& g = scene.object.grasps[k];
+    const int c = characterIndex(scene, g.character);
+    const Arm* arm = c >= 0 && scene.characters[c].character ? findArm(*scene.characters[c].character, g.arm) : nullptr;
+    if (!arm) continue;
+    const Model& m = scene.characters[c].character->model;
+    const Frame& effector = m.frames()[arm->effector];
+    const double depth = holdingDepth(scene, g, m, effector);
+    if (depth > kGraspAllowance) {
+      char mm[32];
+      std::snprintf(mm, sizeof mm, "%.1f mm", depth * 1e3);
+      throw Error(scene.sourceFile, "/object/grasps/" + std::to_string(k),
+                  "the grasp of " + g.character + "/" + g.arm + " puts its " + m.body(effector.body).name + " " + mm +
+                      " inside the object, more than the 2 mm a holding body may reach (move the frame out along "
+                      "its z)");
+    }
+  }
+}
 
 BodyWorld::BodyWorld(const Scene& scene) : BodyWorld(scene, nullptr) {}
 
@@ -74,20 +112,16 @@ BodyWorld::BodyWorld(const Scene& scene, CollisionWorld* environment)
     placed_.push_back(Placement{VecX(), Data(m), std::vector<char>(m.numJoints(), 0), {}});
     frames_.emplace_back();
   }
-  // A grasping hand touches the object by design, and so does the end of its forearm: the forearm's capsule
-  // reaches the wrist centre, which sits a hand's half-thickness (1.5 cm) off the held surface, less than the
-  // capsule's radius, whatever the arm does short of an extreme wrist bend.
+  // The body holding each grasp frame (the hand, the gripper) touches the object by design; every other body,
+  // the forearm included, counts against it as against the environment.
   for (const Grasp& g : scene.object.grasps) {
     const int c = characterIndex(scene, g.character);
     const Arm* arm = c >= 0 ? findArm(*scene.characters[c].character, g.arm) : nullptr;
     if (!arm) continue;
     const Model& m = scene.characters[c].character->model;
-    const int hand = m.frames()[arm->effector].body;
-    world_->ignorePair(groups_[c][hand], object_);
-    const int forearm = m.joint(hand).parent;
-    if (scene.characters[c].character->kind == CharacterKind::Mannequin && forearm >= 0)
-      world_->ignorePair(groups_[c][forearm], object_);
+    world_->ignorePair(groups_[c][m.frames()[arm->effector].body], object_);
   }
+  checkHoldingBodies(scene);  // and only within the grasp allowance
   // Until placed through this class, a group may be anywhere.
   groupBox_.assign(world_->numGroups(), {Vec3::Constant(-1e300), Vec3::Constant(1e300)});
   skip_.assign(world_->numGroups(), 0);
