@@ -78,13 +78,13 @@ SceneRun runOne(const std::string& family, std::uint64_t seed, double timeLimit,
   r.tuned = pipe.run();
   r.total = since(t0);
   const auto& attempts = pipe.attempts();
-  r.planned = !attempts.empty() && attempts.front().rfind("no path", 0) != 0;
+  r.planned = !attempts.empty() && attempts.front().outcome != animation::AttemptOutcome::NoPath;
   r.stageOne = pipe.planning().times().learn + pipe.planning().times().path;  // the last query, failed or not
   r.checks = pipe.planning().collisionChecks();
   r.retries = pipe.retries();
   if (!r.tuned) {
     // The first attempt says where it went wrong; a replanning that ended without a path says so after it.
-    r.reason = r.planned ? attempts.front() : "stage I: " + pipe.reason();
+    r.reason = r.planned ? animation::describe(attempts.front()) : "stage I: " + pipe.reason();
     if (r.planned && attempts.size() > 1) r.reason += "; then, after " + std::to_string(attempts.size() - 1) +
                                                      " replanning attempt(s): " + pipe.reason();
     return r;

@@ -24,9 +24,9 @@ double Planner::progress() const {
   return std::min(1.0, static_cast<double>(stats_.consecutiveFailures) / std::max(1, options_.maxFailures));
 }
 
-Planner::Link Planner::probe(const VecX& a, const VecX& b) {
+Planner::Link Planner::probe(const VecX& a, const VecX& b, bool capped) {
   Link l;
-  if (space_.distance(a, b) > options_.maxConnectDistance) return l;
+  if (capped && space_.distance(a, b) > options_.maxConnectDistance) return l;
   l.forward = space_.checkMotion(a, b);
   l.backward = space_.symmetric() ? l.forward : space_.checkMotion(b, a);
   return l;
@@ -50,7 +50,9 @@ void Planner::seed(const std::vector<VecX>& chain) {
     const int n = roadmap_.addNode(q, NodeKind::Guide);
     // Link to the last few seeds: a failed step can be bridged by the one before.
     for (int k = static_cast<int>(added.size()) - 1, tries = 0; k >= 0 && tries < 3; --k, ++tries) {
-      const Link l = probe(roadmap_.node(added[k]).q, q);
+      // Not capped by maxConnectDistance: a step of the guide was checked already, and a wide group's turning
+      // step can measure more than the cap (a broken chain leaves the roadmap without its way through).
+      const Link l = probe(roadmap_.node(added[k]).q, q, false);
       if (l.any()) {
         addLink(added[k], n, l);
         break;

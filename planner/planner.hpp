@@ -80,8 +80,9 @@ protected:
     bool backward = false;  ///< b to a
     bool any() const { return forward || backward; }
   };
-  /// Tests the local path a→b, and b→a when the space is not symmetric (only within maxConnectDistance).
-  Link probe(const VecX& a, const VecX& b);
+  /// Tests the local path a→b, and b→a when the space is not symmetric (only within maxConnectDistance when
+  /// capped).
+  Link probe(const VecX& a, const VecX& b, bool capped = true);
   /// Adds the edges of a probed link between nodes a and b.
   void addLink(int a, int b, const Link& link);
   /// Indices of roadmap nodes sorted by distance to q (the first `k`; all when k < 0).
