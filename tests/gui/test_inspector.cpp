@@ -337,6 +337,16 @@ private slots:
       QVERIFY2(panel->timeLabel(s)->text().endsWith(" s"), stageName(s));
   }
 
+  void timeLimitReachesThePlanner() {
+    QVERIFY(window_->openScene(sceneFile("office")));
+    PlanningPanel* panel = inspector_->panel();
+    QCOMPARE(panel->options().timeLimit, 0.0);  // the scene's
+    panel->timeLimitBox()->setValue(2.5);
+    QCOMPARE(panel->options().timeLimit, 2.5);
+    QVERIFY(click(Stage::Learn));
+    QCOMPARE(inspector_->pipeline()->planning().timeLimit(), 2.5);
+  }
+
   void cancelABuild() {
     QVERIFY(window_->openScene(sceneFile("office")));
     PlanningPanel* panel = inspector_->panel();
@@ -353,6 +363,10 @@ private slots:
     QVERIFY(!window_->sceneView()->grabImage().isNull());
     // The roadmap grows on screen while it is learned.
     QTRY_VERIFY_WITH_TIMEOUT(inspector_->roadmapDrawing()->drawnNodes() > 0, 20000);
+    // The panel shows stage I's budget and counters as the command line prints them.
+    QTRY_VERIFY_WITH_TIMEOUT(panel->countersLabel()->text().contains(" s of 60 s"), 5000);
+    QVERIFY2(panel->countersLabel()->text().contains("components"), qPrintable(panel->countersLabel()->text()));
+    QVERIFY(panel->countersLabel()->text().contains("collision checks"));
     QVERIFY(inspector_->worker()->running());
     QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
     inspector_->waitIdle();

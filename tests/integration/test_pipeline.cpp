@@ -98,21 +98,22 @@ TEST(Pipeline, UnreachableGoalFailsClearly) {
   const std::string dir = freshDir("pipe_unreachable");
   std::ofstream(dir + "/caged.json") << scene.dump(1);
   const auto t0 = std::chrono::steady_clock::now();
-  const CliResult r = runPorter("plan " + dir + "/caged.json --seed 1 --out " + dir + "/out");
+  const CliResult r = runPorter("plan " + dir + "/caged.json --seed 1 --time-limit 4 --quiet --out " + dir + "/out");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("failed"), std::string::npos) << r.err;
   const auto rep = nlohmann::json::parse(readFile(dir + "/out/report.json"));
   EXPECT_FALSE(rep["success"].get<bool>());
   EXPECT_FALSE(rep["reason"].get<std::string>().empty());
-  // Typed: COMPUTEPATH found start and goal apart, the planner's words kept.
+  // Typed: COMPUTEPATH learned on until the time limit, start and goal still apart, the planner's words kept.
   EXPECT_EQ(rep["failure"]["stage"], "plan") << rep["failure"];
-  EXPECT_EQ(rep["failure"]["kind"], "not_connected") << rep["failure"];
-  EXPECT_EQ(rep["failure"]["path"]["kind"], "not_connected") << rep["failure"];
+  EXPECT_EQ(rep["failure"]["kind"], "timed_out") << rep["failure"];
+  EXPECT_EQ(rep["failure"]["path"]["kind"], "timed_out") << rep["failure"];
+  EXPECT_NE(rep["reason"].get<std::string>().find("components"), std::string::npos) << rep["reason"];
   EXPECT_EQ(rep["failure"]["message"], rep["reason"]);
   ASSERT_EQ(rep["attempts"].size(), 1u);
   EXPECT_EQ(rep["attempts"][0]["outcome"], "no_path") << rep["attempts"];
-  EXPECT_LT(seconds, 300) << "an unreachable goal must end, not hang";
+  EXPECT_LT(seconds, 60) << "an unreachable goal must end at the time limit, not hang";
 }
 
 namespace {
