@@ -92,7 +92,10 @@ bool Pipeline::animate(const planner::StopFn& stop) {
   failure_ = {};
   if (stage_ < PipelineStage::Planned) return fail(failureAt(Stage::Animate, FailureKind::OutOfOrder));
   if (library_.empty()) library_ = loadLibrary(options_.motions);
-  if (!controllers_) controllers_ = std::make_unique<LocomotionControllers>(library_);
+  if (!controllers_) {
+    if (options_.controllers) controllers_ = options_.controllers;
+    else controllers_ = std::make_shared<LocomotionControllers>(library_);
+  }
   GenerateReport report;
   Animation made =
       generateAnimation(planning_->space().system(), planning_->trajectory(), *controllers_, report, stop);

@@ -26,6 +26,9 @@ struct PipelineOptions {
   /// Stage I keeps only configurations whose grasps the arms' IK reaches from walking postures
   /// (animation/grasp_feasibility.hpp), unless planning.configurationFilter is set already.
   bool graspFeasibility = true;
+  /// Locomotion controllers prepared already, on the library `motions` names, for this scene's characters (a
+  /// bench runs one scene many times); null: the pipeline prepares and owns its own.
+  std::shared_ptr<LocomotionControllers> controllers;
 };
 
 /// Seconds per stage (the rows of the paper's Tables II–V, plus learning).
@@ -90,7 +93,7 @@ private:
   std::unique_ptr<planner::PathPlanning> planning_;
   std::unique_ptr<BodyWorld> world_;
   std::vector<Clip> library_;
-  std::unique_ptr<LocomotionControllers> controllers_;  // on library_, made with it
+  std::shared_ptr<LocomotionControllers> controllers_;  // on library_, made with it, or lent by the options
   Animation animation_, untuned_;
   GenerateReport generate_;
   ResidualReport before_, after_;
