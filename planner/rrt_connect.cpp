@@ -45,7 +45,8 @@ public:
       ++stats_.iterations;
       const VecX target = space_.sample(rng_);
       const int fresh = extend(a, target);
-      if (fresh >= 0 && connect(1 - a, roadmap_.node(fresh).q, fresh)) {
+      // A copy: connect() adds nodes, and a reference into the roadmap's nodes would dangle when they move.
+      if (fresh >= 0 && connect(1 - a, VecX(roadmap_.node(fresh).q), fresh)) {
         stats_.collisionChecks = space_.collisionChecks();
         const auto path = roadmap_.shortestPath(s, g);
         r.success = path.has_value();

@@ -85,3 +85,21 @@ TEST(CliBudget, SceneTimeLimitIsTheDefault) {
   EXPECT_DOUBLE_EQ(rep["time_limit_s"].get<double>(), 1.5);
   EXPECT_NE(rep["reason"].get<std::string>().find("time limit (1.5 s)"), std::string::npos) << rep["reason"];
 }
+
+TEST(CliBudget, EveryPlannerHonoursTheTimeLimit) {
+  // Porter's own planners and an OMPL one (when the plugin is built) on the blocked aisle: each gives up at the
+  // limit with a reason, none crashes (RRT-Connect once read a node its own tree had moved).
+  const std::string dir = freshDir("budget_planners");
+  const std::string scene = blockedAisle(dir);
+  const bool ompl = runPorter("plugins").out.find("ompl:RRTConnect") != std::string::npos;
+  for (const std::string planner : {"visprm", "prm", "rrtconnect", "ompl:RRTConnect"}) {
+    if (planner.rfind("ompl:", 0) == 0 && !ompl) continue;
+    const CliResult r = runPorter("plan " + scene + " --stage plan --planner " + planner +
+                                  " --time-limit 1.5 --quiet --out " + dir + "/" + planner);
+    EXPECT_EQ(r.status, 4) << planner << ": " << r.err;
+    const auto rep = nlohmann::json::parse(readFile(dir + "/" + planner + "/report.json"));
+    EXPECT_EQ(rep["failure"]["kind"], "timed_out") << planner << ": " << rep["failure"].dump();
+    const double stageOne = rep["stages"]["learn"]["seconds"].get<double>() + rep["stages"]["path"]["seconds"].get<double>();
+    EXPECT_LT(stageOne, 1.5 + 2.0) << planner;
+  }
+}
