@@ -18,6 +18,7 @@ add_library(porter_core
   shape_json.cpp
   scene.cpp
   scene_json.cpp
+  scene_unit.cpp
   scene_check.cpp
   scene_builder.cpp
   ompl_problem.cpp

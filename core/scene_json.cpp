@@ -1,4 +1,5 @@
 #include "core/scene_json.hpp"
+#include "core/scene_unit.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -199,7 +200,7 @@ Scene readScene(const json& doc, const std::string& file) {
   const JsonNode root(doc, file);
   root.requireObject();
   onlyKeys(root, {"format", "version", "name", "description", "environment", "object", "characters", "start", "goal",
-                  "parameters", "bounds"});
+                  "parameters", "bounds", "unit"});
   if (root.has("format") && root["format"].string() != kFormat)
     root["format"].fail(std::string("\"") + kFormat + "\"");
   if (root.has("version")) {
@@ -284,6 +285,22 @@ Scene readScene(const json& doc, const std::string& file) {
     s.bounds.max = b["max"].vec3();
     for (int i = 0; i < 3; ++i)
       if (!(s.bounds.min[i] < s.bounds.max[i])) b["max"].fail("a point above /bounds/min on every axis");
+  }
+  if (root.has("unit")) {
+    const JsonNode u = root["unit"];
+    const double metres = metresPerUnit(u.string());
+    if (metres <= 0) u.fail("a unit of length, one of " + knownUnits());
+    scaleSceneLengths(s, metres);
+    // The parameters the file gives are in its unit too; the defaults are in metres already.
+    PlanningParameters& p = s.parameters;
+    if (root.has("parameters")) {
+      const JsonNode n = root["parameters"];
+      if (n.has("v_max")) p.vMax *= metres;
+      if (n.has("a_max")) p.aMax *= metres;
+      if (n.has("bezier_distance")) p.bezierDistance *= metres;
+      if (n.has("turning_radius")) p.turningRadius *= metres;
+      if (n.has("collision_step")) p.collisionStep *= metres;
+    }
   }
   loadSceneAssets(s);
   return s;

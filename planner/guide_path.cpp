@@ -106,6 +106,10 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   // The object's pose after a step (x, y, yaw), turning by dpsi about the pivot.
   auto objectStep = [&](const VecX& q, double dpsi, int dir) {
     const double yaw = sys.yaw(q);
+    // An object nothing carries also turns on the spot (dir 0) and slides sideways (dir +-2).
+    if (dir == 0) return Vec3(q[0], q[1], wrapAngle(yaw + dpsi));
+    if (dir == 2 || dir == -2)
+      return Vec3(q[0] - dir / 2 * magic::kGuideStep * std::sin(yaw), q[1] + dir / 2 * magic::kGuideStep * std::cos(yaw), yaw);
     Vec2 pivot, forward;
     if (lead >= 0) {
       const Vec3 b = sys.base(q, lead);
@@ -304,8 +308,11 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
     }
     for (double dpsi : turns)
       for (int dz : {-1, 0, 1})
-        for (int dir : {1, -1}) {
+        for (int dir : {1, -1, 0, 2, -2}) {
           if (anyWalker && dir != (tr.backward ? -1 : 1)) continue;  // walkers go forward only
+          // An object nothing carries may also turn where it is and slide sideways; a carrier would be dragged.
+          if (dir == 0 && (sys.numCharacters() > 0 || dpsi == 0)) continue;
+          if ((dir == 2 || dir == -2) && (sys.numCharacters() > 0 || dpsi != 0)) continue;
           if (dz != 0 && !canLift[dz > 0]) continue;
           const Vec3 o = objectStep(q, dpsi, dir);
           const double z = q[2] + dz * magic::kGuideLift;
