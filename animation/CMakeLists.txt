@@ -12,6 +12,8 @@ add_library(porter_animation
   pipeline.cpp
   pipeline_outcome.cpp
   generate_animation.cpp
+  foot_skating.cpp
+  joint_motion.cpp
   grasp_feasibility.cpp
   motion/bvh.cpp
   export/gltf_export.cpp

@@ -100,12 +100,14 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
     if (stopped()) return anim;
     const Character& ch = sys.character(c);
     std::vector<VecX> frames;
+    std::vector<std::array<bool, 2>> contact;
     if (ch.kind == CharacterKind::Mannequin) {
       PlanarTrajectory pt;
       pt.frameTime = 1.0 / traj.fps;
       for (const VecX& q : traj.frames) pt.poses.push_back(sys.base(q, c));
       LocomotionResult r = controllers.of(ch).animate(pt);
       frames = std::move(r.frames);
+      contact = std::move(r.contact);
       report.footSlidingPerStep += r.report.sliding.mean;
       report.outsideHullFraction += r.report.outsideFraction;
       ++mannequins;
@@ -117,6 +119,7 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
       }
     }
     anim.characters.push_back(std::move(frames));
+    anim.footContact.push_back(std::move(contact));
   }
   if (mannequins) {
     report.footSlidingPerStep /= mannequins;

@@ -83,6 +83,8 @@ public:
   /// nullptr before animate() or for a robot.
   const LocomotionController* locomotionController(int character) const;
   const PipelineOptions& options() const { return options_; }
+  /// The motion library, on its own stature (empty before it is first needed).
+  const std::vector<Clip>& library() const { return library_; }
 
 private:
   const Scene& scene_;

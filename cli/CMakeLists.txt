@@ -11,6 +11,7 @@ add_executable(porter
   info_command.cpp
   plan_command.cpp
   outcome_json.cpp
+  motion_json.cpp
   bench_command.cpp
   plugins_command.cpp
   import_ompl_command.cpp

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/motion_json.hpp"
 #include "cli/options.hpp"
 #include "cli/outcome_json.hpp"
 #include "cli/progress_printer.hpp"
@@ -139,6 +140,9 @@ int runPlan(const std::vector<std::string>& args) {
     report["ik_failures"] = gr.ikFailures;
     report["foot_sliding_m_per_step"] = gr.footSlidingPerStep;
     report["outside_motion_hull_fraction"] = gr.outsideHullFraction;
+    // Of the animation exported (tuned on success), the source clips' skating beside it.
+    report["foot_skating"] = toJson(animation::measureFootSkating(scene, pipe.animation(), pipe.library()));
+    report["joint_motion"] = jointMotionJson(scene, animation::measureJointMotion(scene, pipe.animation()));
   }
   if (stage == "tune" && animated) {
     const animation::TuningReport& tr = pipe.tuningReport();

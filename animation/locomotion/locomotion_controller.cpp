@@ -90,6 +90,7 @@ bool isStanding(const Clip& clip) {
 struct LocomotionController::Prepared {
   std::vector<LocomotionClip> clips;
   std::vector<double> starts;  // clip time of gait phase 0 (s)
+  std::vector<FootContacts> contacts;  // per clip frame (empty for a standing clip: always in contact)
 };
 
 namespace {
@@ -116,18 +117,21 @@ LocomotionController::LocomotionController(const Character& mannequin, const std
           LocomotionClip lc;
           lc.name = clip.name;
           double start = 0;
+          FootContacts contacts;
           try {
             const ClipAnalysis a = analyzeClip(clip, ao);
             lc.v = a.v;
             lc.omega = a.omega;
             lc.cycle = a.cycle;
             start = a.leftStrike;
+            contacts = footContacts(clip, a);
           } catch (const Error&) {
             if (!isStanding(clip)) throw;
             lc.standing = true;
           }
           p.clips.push_back(lc);
           p.starts.push_back(start);
+          p.contacts.push_back(std::move(contacts));
         }
         // A standing clip stands in for "walking at almost no speed": it takes the slowest walk's cadence, so
         // that blending it with that walk shortens the stride at a constant cadence (stride ~ speed).
@@ -161,10 +165,10 @@ LocomotionController::LocomotionController(const Character& mannequin, const std
     channels_.push_back(ch);
   }
   if (rowSize_ > magic::kMaxRow) throw Error("locomotion controller: too many blended joints");
-  for (size_t i = 0; i < clips.size(); ++i) addClip(clips[i], int(i), prepared.starts[i]);
+  for (size_t i = 0; i < clips.size(); ++i) addClip(clips[i], int(i), prepared.starts[i], prepared.contacts[i]);
 }
 
-void LocomotionController::addClip(const Clip& clip, int index, double start) {
+void LocomotionController::addClip(const Clip& clip, int index, double start, const FootContacts& contacts) {
   const Model& model = c_->model;
   const ModelSkeleton sk = modelSkeleton(model, c_->rest);
   for (const auto& j : sk.skeleton.joints) {
@@ -276,6 +280,32 @@ void LocomotionController::addClip(const Clip& clip, int index, double start) {
       if (ch.quaternion) normalizeQuat(row + ch.offset);
   }
   tables_.push_back(std::move(table));
+
+  // The feet's contacts at the same phase samples (the nearest clip frame); a standing clip's feet never lift.
+  std::vector<std::array<bool, 2>> contactRow(static_cast<size_t>(N), {true, true});
+  for (int k = 0; k < N && !contacts.left.empty(); ++k) {
+    double t = info.standing ? 0.0 : start + double(k) / N * info.cycle;
+    const double dur = frameDuration_.back();
+    if (t > dur && info.cycle > 0) t -= info.cycle * std::ceil((t - dur) / info.cycle);
+    const size_t i = size_t(std::clamp(std::lround(std::clamp(t, 0.0, dur) / dt), 0L, long(n - 1)));
+    contactRow[size_t(k)] = {contacts.left[i], contacts.right[i]};
+  }
+  contactTables_.push_back(std::move(contactRow));
+}
+
+std::array<bool, 2> LocomotionController::contactAt(const FrameBlend& blend, double phase) const {
+  const int N = opt_.phaseSamples;
+  const size_t k = size_t(std::lround(frac(phase) * N)) % size_t(N);
+  double on[2] = {0, 0}, total = 0;
+  for (int i = 0; i < blend.count; ++i) {
+    const double w = blend.weight[size_t(i)];
+    if (w <= 0) continue;
+    const std::array<bool, 2>& c = contactTables_[size_t(blend.clip[size_t(i)])][k];
+    for (int f = 0; f < 2; ++f) on[f] += c[size_t(f)] ? w : 0.0;
+    total += w;
+  }
+  if (total <= 0) return contactTables_[0][k];  // no weight: the first clip, as pose() does
+  return {on[0] >= 0.5 * total, on[1] >= 0.5 * total};
 }
 
 void LocomotionController::sampleRow(int clip, double phase, double* row) const {
@@ -470,6 +500,7 @@ LocomotionResult LocomotionController::animate(const PlanarTrajectory& traj) con
 
   out.frames.assign(size_t(n), c_->rest);
   out.phase.resize(size_t(n));
+  out.contact.resize(size_t(n));
   FrameBlend fb;
   double phase = 0, fPrev = 0;
   for (int k = 0; k < n; ++k) {
@@ -478,6 +509,7 @@ LocomotionResult LocomotionController::animate(const PlanarTrajectory& traj) con
     fPrev = f;
     out.phase[size_t(k)] = phase;
     pose(fb, phase, traj.poses[size_t(k)], out.frames[size_t(k)]);
+    out.contact[size_t(k)] = contactAt(fb, phase);
   }
   if (opt_.keepFeetAboveGround) liftAboveGround(c_->model, c_->rest, out.frames);
   if (opt_.measureSliding && c_->model.frameIndex("l_heel") >= 0)

@@ -12,6 +12,7 @@
 // stay at rest: they belong to the grasp behaviour (IK).
 #include "animation/locomotion/velocity_space.hpp"
 #include "animation/motion/bvh.hpp"
+#include "animation/motion/clip_analysis.hpp"
 #include "core/character.hpp"
 
 #include <array>
@@ -74,6 +75,8 @@ struct LocomotionResult {
   std::vector<VecX> frames;     ///< per trajectory frame: the mannequin configuration, size model.nq()
   std::vector<double> phase;    ///< per frame: gait phase in cycles (unwrapped; 0 = left heel strike)
   std::vector<Vec2> velocity;   ///< per frame: (v_t m/s, omega_t rad/s)
+  /// per frame: left and right foot in contact according to the blended clips (contactAt)
+  std::vector<std::array<bool, 2>> contact;
   LocomotionReport report;
 };
 
@@ -98,6 +101,10 @@ public:
   /// q (size model.nq(): the locomotion and adaptability coordinates and the root; others untouched).
   /// Allocation-free.
   void pose(const FrameBlend& blend, double phase, const Vec3& root, Eigen::Ref<VecX> q) const;
+  /// Whether the left and right foot are in contact at gait phase `phase` of a blend: by the weighted vote of
+  /// its clips' contacts at that phase (clip_analysis footContacts; a standing clip's feet are always down),
+  /// in contact when the clips in contact weigh at least half.
+  std::array<bool, 2> contactAt(const FrameBlend& blend, double phase) const;
 
   const VelocitySpace& space() const { return space_; }
   const std::vector<LocomotionClip>& clips() const { return clips_; }
@@ -118,7 +125,7 @@ private:
   static constexpr int kRowHeader = 5;
   void sampleRow(int clip, double phase, double* row) const;
   void rowToConfiguration(const double* row, const Vec3& root, Eigen::Ref<VecX> q) const;
-  void addClip(const Clip& clip, int index, double start);
+  void addClip(const Clip& clip, int index, double start, const FootContacts& contacts);
 
   const Character* c_;
   LocomotionOptions opt_;
@@ -126,6 +133,7 @@ private:
   std::vector<Channel> channels_;
   int rowSize_ = kRowHeader;
   std::vector<std::vector<double>> tables_;   // per clip: phaseSamples rows
+  std::vector<std::vector<std::array<bool, 2>>> contactTables_;  // per clip: feet in contact per phase sample
   std::vector<std::vector<double>> frameRows_;  // per clip: one row per clip frame (for clipPose)
   std::vector<double> frameStart_;              // per clip: clip time of phase 0 (s)
   std::vector<double> frameTime_, frameDuration_;  // per clip: s

@@ -120,14 +120,21 @@ Vec2 sampleAt(const std::vector<Vec2>& x, double s) {
   return (1 - f) * x[i] + f * x[i + 1];
 }
 
-// Contact onsets (seconds) of one foot: its ground speed falls through `low` after exceeding `high`.
-std::vector<double> contactOnsets(const std::vector<Vec3>& foot, double dt, double high, double low) {
+// Ground speed of a foot per frame (central differences, one-sided at the ends).
+std::vector<double> groundSpeeds(const std::vector<Vec3>& foot, double dt) {
   const size_t n = foot.size();
   std::vector<double> speed(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
     const size_t a = i == 0 ? 0 : i - 1, b = std::min(n - 1, i + 1);
     if (b > a) speed[i] = (foot[b] - foot[a]).head<2>().norm() / (double(b - a) * dt);
   }
+  return speed;
+}
+
+// Contact onsets (seconds) of one foot: its ground speed falls through `low` after exceeding `high`.
+std::vector<double> contactOnsets(const std::vector<Vec3>& foot, double dt, double high, double low) {
+  const size_t n = foot.size();
+  const std::vector<double> speed = groundSpeeds(foot, dt);
   std::vector<double> onsets;
   bool swinging = false;
   for (size_t i = 0; i < n; ++i) {
@@ -149,6 +156,20 @@ double lowestAt(const std::vector<Vec3>& foot, double dt, double t0, double t1) 
   for (size_t i = a; i <= b; ++i)
     if (foot[i].z() < foot[best].z()) best = i;
   return double(best) * dt;
+}
+
+// Contact per frame of one foot, the onsets' hysteresis: in contact from the frame its ground speed falls below
+// `low` until the frame it exceeds `high` (lift-off); at the first frame, in contact when slower than `low`.
+std::vector<bool> contactStates(const std::vector<Vec3>& foot, double dt, double high, double low) {
+  const std::vector<double> speed = groundSpeeds(foot, dt);
+  std::vector<bool> contact(foot.size(), false);
+  bool on = !speed.empty() && speed[0] < low;
+  for (size_t i = 0; i < speed.size(); ++i) {
+    if (on && speed[i] > high) on = false;
+    else if (!on && speed[i] < low) on = true;
+    contact[i] = on;
+  }
+  return contact;
 }
 
 }  // namespace
@@ -294,6 +315,20 @@ ClipAnalysis analyzeClip(const Clip& clip, const ClipAnalysisOptions& opt) {
   const double x = out.leftStrike / T;
   out.phase = x - std::floor(x);
   return out;
+}
+
+FootContacts footContacts(const Clip& clip, const ClipAnalysis& a) {
+  if (a.leftFoot < 0 || a.rightFoot < 0 || a.leftFoot >= int(clip.skeleton.joints.size()) ||
+      a.rightFoot >= int(clip.skeleton.joints.size()))
+    throw Error(clip.name, "", "foot contacts: the analysis names no foot joints of this clip");
+  std::vector<Vec3> left, right;
+  for (const Clip::Frame& f : clip.frames) {
+    const std::vector<Pose> w = forwardKinematics(clip.skeleton, f);
+    left.push_back(w[size_t(a.leftFoot)].translation());
+    right.push_back(w[size_t(a.rightFoot)].translation());
+  }
+  const double high = magic::kSwingSpeed * a.v, low = magic::kContactSpeed * a.v;
+  return {contactStates(left, clip.frameTime, high, low), contactStates(right, clip.frameTime, high, low)};
 }
 
 }  // namespace porter::animation

@@ -4,6 +4,7 @@
 #include "animation/motion/bvh.hpp"
 
 #include <string>
+#include <vector>
 
 namespace porter::animation {
 
@@ -44,6 +45,14 @@ FootJoints findFeet(const Skeleton& skeleton);
 /// Throws porter::Error(clip.name, "", ...) if the feet cannot be found, the clip is shorter than about 1.5
 /// gait cycles, or no periodic gait or forward motion is found in it.
 ClipAnalysis analyzeClip(const Clip& clip, const ClipAnalysisOptions& opt = {});
+
+/// Per frame of a walking clip, whether each foot is on the floor by the detector that finds its heel strikes:
+/// from the frame its ground speed falls below half the clip's speed v (after a swing: a strike) to the frame it
+/// exceeds v again (lift-off, the swing's start). Throws porter::Error if `a` names no foot joints of the clip.
+struct FootContacts {
+  std::vector<bool> left, right;
+};
+FootContacts footContacts(const Clip& clip, const ClipAnalysis& a);
 
 /// Gait phase in [0, 1) at clip time t (seconds): 0 at a left heel strike.
 double gaitPhaseAt(const ClipAnalysis& a, double t);
