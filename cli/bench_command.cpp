@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/motion_json.hpp"
 #include "cli/options.hpp"
 #include "cli/progress_printer.hpp"
 #include "core/error.hpp"
@@ -45,6 +46,12 @@ std::string num(const Stat& s) {
   return o.str();
 }
 
+std::string num2(const Stat& s) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2) << s.median() << " (" << s.min() << "–" << s.max() << ")";
+  return o.str();
+}
+
 std::string sceneFile(const std::string& s) {
   if (s.find('/') != std::string::npos || s.find(".json") != std::string::npos) return s;
   return dataDir() + "/scenes/" + s + ".json";
@@ -68,6 +75,7 @@ struct Row {
   Stat frames, learn, path, traj, loco, manip, residual, total, nodes, checks, before, after, retries, animRate;
   Stat collisionS, collisionTests, filterS, filterTests, steerS, cacheHits;  // stage I's validity profile
   Stat guideS, guideExpansions, stageOne;  // the lattice guide; learn + path (issue 3's measure)
+  Stat skateMedian, skateP95, clipMedian, clipP95, jointSpeed;  // motion measures of the animation (m, rad/s)
   int ok = 0;
 };
 
@@ -100,6 +108,16 @@ void addRun(Row& row, animation::Pipeline& pipe, bool ok, int characters) {
   row.after.add(pipe.residualAfter().collidingFrames);
   row.retries.add(pipe.retries());
   if (t.locomotion + t.manipulation > 0) row.animRate.add(frames * characters / (t.locomotion + t.manipulation));
+  const animation::FootSkatingReport fs = animation::measureFootSkating(pipe.scene(), pipe.animation(), pipe.library());
+  if (fs.animation.stances > 0) row.skateMedian.add(fs.animation.median), row.skateP95.add(fs.animation.p95);
+  if (fs.clips.stances > 0) row.clipMedian.add(fs.clips.median), row.clipP95.add(fs.clips.p95);
+  row.jointSpeed.add(fastestJoint(pipe.scene(), animation::measureJointMotion(pipe.scene(), pipe.animation())).speed);
+}
+
+std::string cm(const Stat& s) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << s.median() * 1e2 << " (" << s.min() * 1e2 << "–" << s.max() * 1e2 << ")";
+  return o.str();
 }
 
 /// The stage that takes the most of the median total, and its share.
@@ -130,7 +148,10 @@ nlohmann::json rowJson(const Row& r) {
                        {"filter_s", r.filterS.json()}, {"filter_tests", r.filterTests.json()},
                        {"steer_s", r.steerS.json()}, {"cache_hits", r.cacheHits.json()},
                        {"guide_s", r.guideS.json()}, {"guide_expansions", r.guideExpansions.json()}}},
-          {"learn_plus_path_s", r.stageOne.json()}};
+          {"learn_plus_path_s", r.stageOne.json()},
+          {"foot_skating_per_stance", {{"median_m", r.skateMedian.json()}, {"p95_m", r.skateP95.json()},
+                                       {"clips_median_m", r.clipMedian.json()}, {"clips_p95_m", r.clipP95.json()}}},
+          {"max_joint_speed_rad_s", r.jointSpeed.json()}};
 }
 
 }  // namespace
@@ -162,7 +183,7 @@ int runBench(const std::vector<std::string>& args) {
   if (planners.empty()) planners = {"visprm"};
 
   nlohmann::json all = nlohmann::json::array();
-  std::vector<std::string> profiles;  // printed under the table
+  std::vector<std::string> profiles, motions;  // printed under the table
   std::cout << "budget: stage I may take ";
   if (timeLimit > 0) std::cout << timeLimit << " s";
   else std::cout << "each scene's time_limit";
@@ -215,6 +236,11 @@ int runBench(const std::vector<std::string>& args) {
           if (const double t1 = targetsOf(scene.name).stageOne; t1 > 0)
             p << " (target " << static_cast<int>(t1 * 1e3) << ")";
           profiles.push_back(p.str());
+          std::ostringstream m;  // motion measures: what a viewer sees (issue 15)
+          m << scene.name << " " << pl << " (" << fps[0] << " fps): foot skating per stance, median " << cm(row.skateMedian)
+            << " cm, p95 " << cm(row.skateP95) << " cm (source clips " << cm(row.clipMedian) << ", " << cm(row.clipP95)
+            << "); fastest joint " << num2(row.jointSpeed) << " rad/s (a pop above " << animation::magic::kPopSpeed << ")";
+          motions.push_back(m.str());
         }
         nlohmann::json j = rowJson(row);
         j["scene"] = scene.name;
@@ -230,6 +256,8 @@ int runBench(const std::vector<std::string>& args) {
   std::ofstream(jsonOut) << all.dump(1) << "\n";
   std::cout << "\nvalidity profile, median (min–max):\n";
   for (const std::string& p : profiles) std::cout << "  " << p << "\n";
+  std::cout << "\nmotion, median (min–max):\n";
+  for (const std::string& m : motions) std::cout << "  " << m << "\n";
   std::cout << "\nmedian (min–max) over " << runs << " runs with seeds 1.." << runs
             << "; total = learn + I + II + III of the successful runs; wrote " << jsonOut << "\n";
   return 0;

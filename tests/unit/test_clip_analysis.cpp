@@ -166,6 +166,33 @@ TEST(ClipAnalysis, SyntheticStraightAndTurningWalks) {
   }
 }
 
+TEST(ClipAnalysis, FootContactsFollowTheStance) {
+  // The synthetic feet are planted for 60 % of each cycle from their strikes, then swung.
+  for (const double omega : {0.0, 0.9}) {
+    WalkSpec w;
+    w.omega = omega;
+    SCOPED_TRACE("omega " + std::to_string(omega));
+    const Clip clip = syntheticWalk(w);
+    const ClipAnalysis a = analyzeClip(clip);
+    const FootContacts fc = footContacts(clip, a);
+    ASSERT_EQ(fc.left.size(), clip.frames.size());
+    ASSERT_EQ(fc.right.size(), clip.frames.size());
+    for (int foot = 0; foot < 2; ++foot) {
+      const std::vector<bool>& c = foot == 0 ? fc.left : fc.right;
+      const double strike = foot == 0 ? a.leftStrike : a.rightStrike;
+      const double on = double(std::count(c.begin(), c.end(), true)) / double(c.size());
+      EXPECT_NEAR(on, 0.6, 0.08);
+      // Mid stance is in contact, mid swing is not, every cycle.
+      for (double t = strike; t + w.cycle < w.duration; t += w.cycle) {
+        EXPECT_TRUE(c[size_t(std::lround((t + 0.3 * w.cycle) / clip.frameTime))]) << "t " << t;
+        EXPECT_FALSE(c[size_t(std::lround((t + 0.8 * w.cycle) / clip.frameTime))]) << "t " << t;
+      }
+    }
+  }
+  ClipAnalysis none;
+  EXPECT_THROW(footContacts(syntheticWalk({}), none), Error);
+}
+
 TEST(ClipAnalysis, StartAndStopAreTrimmed) {
   WalkSpec w;
   w.v = 1.5;

@@ -153,6 +153,28 @@ TEST(LocomotionController, StraightWalksAtTheLibrarySpeedsKeepTheFeetPlanted) {
   EXPECT_LT(r.report.sliding.mean, 0.03);
 }
 
+TEST(LocomotionController, ContactsFollowTheClipsStances) {
+  // A straight walk at a library speed: each foot on the floor for its clip's stance, about 60 % of the cycle,
+  // and never both in the air; standing still, both down throughout.
+  const LocomotionResult r = controller().animate(arc(1.1, 0, 6));
+  ASSERT_EQ(r.contact.size(), r.frames.size());
+  int on[2] = {0, 0}, neither = 0;
+  for (const auto& c : r.contact) {
+    on[0] += c[0];
+    on[1] += c[1];
+    neither += !c[0] && !c[1];
+  }
+  for (int f = 0; f < 2; ++f) EXPECT_NEAR(double(on[f]) / double(r.contact.size()), 0.6, 0.08) << f;
+  EXPECT_EQ(neither, 0);
+  // Mid stance (phase 0.3 of the left foot, 0.8 of the right) in contact, mid swing not.
+  for (size_t k = 0; k < r.contact.size(); ++k) {
+    const double p = r.phase[k] - std::floor(r.phase[k]);
+    if (std::abs(p - 0.3) < 0.05) EXPECT_TRUE(r.contact[k][0] && !r.contact[k][1]) << k;
+    if (std::abs(p - 0.8) < 0.05) EXPECT_TRUE(!r.contact[k][0] && r.contact[k][1]) << k;
+  }
+  for (const auto& c : controller().animate(arc(0, 0, 2)).contact) EXPECT_TRUE(c[0] && c[1]);
+}
+
 TEST(LocomotionController, FeetNeverSinkBelowTheirRestHeight) {
   // Blends (and the built-in clips themselves) can dip a foot into the floor; the controller lifts the root.
   const Character& c = mannequin();
