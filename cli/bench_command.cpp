@@ -75,7 +75,7 @@ struct Row {
   Stat frames, learn, path, traj, loco, manip, residual, total, nodes, checks, before, after, retries, animRate;
   Stat collisionS, collisionTests, filterS, filterTests, steerS, cacheHits;  // stage I's validity profile
   Stat guideS, guideExpansions, stageOne;  // the lattice guide; learn + path (issue 3's measure)
-  Stat skateMedian, skateP95, clipMedian, clipP95, jointSpeed;  // motion measures of the animation (m, rad/s)
+  Stat skateMean, skateMedian, skateP95, clipMedian, clipP95, jointSpeed;  // motion measures of the animation (m, rad/s)
   int ok = 0;
 };
 
@@ -109,7 +109,8 @@ void addRun(Row& row, animation::Pipeline& pipe, bool ok, int characters) {
   row.retries.add(pipe.retries());
   if (t.locomotion + t.manipulation > 0) row.animRate.add(frames * characters / (t.locomotion + t.manipulation));
   const animation::FootSkatingReport fs = animation::measureFootSkating(pipe.scene(), pipe.animation(), pipe.library());
-  if (fs.animation.stances > 0) row.skateMedian.add(fs.animation.median), row.skateP95.add(fs.animation.p95);
+  if (fs.animation.stances > 0)
+    row.skateMean.add(fs.animation.mean), row.skateMedian.add(fs.animation.median), row.skateP95.add(fs.animation.p95);
   if (fs.clips.stances > 0) row.clipMedian.add(fs.clips.median), row.clipP95.add(fs.clips.p95);
   row.jointSpeed.add(fastestJoint(pipe.scene(), animation::measureJointMotion(pipe.scene(), pipe.animation())).speed);
 }
@@ -149,7 +150,7 @@ nlohmann::json rowJson(const Row& r) {
                        {"steer_s", r.steerS.json()}, {"cache_hits", r.cacheHits.json()},
                        {"guide_s", r.guideS.json()}, {"guide_expansions", r.guideExpansions.json()}}},
           {"learn_plus_path_s", r.stageOne.json()},
-          {"foot_skating_per_stance", {{"median_m", r.skateMedian.json()}, {"p95_m", r.skateP95.json()},
+          {"foot_skating_per_stance", {{"mean_m", r.skateMean.json()}, {"median_m", r.skateMedian.json()}, {"p95_m", r.skateP95.json()},
                                        {"clips_median_m", r.clipMedian.json()}, {"clips_p95_m", r.clipP95.json()}}},
           {"max_joint_speed_rad_s", r.jointSpeed.json()}};
 }
