@@ -327,6 +327,31 @@ TEST(SceneJson, TimeLimitAndBoundsRoundTripAndBadOnesAreRefused) {
   EXPECT_REFUSED(d, "/bounds/max", "");
 }
 
+TEST(SceneJson, AUnitOfLengthIsTurnedIntoMetres) {
+  // kMini written in centimetres reads as kMini.
+  json d = json::parse(kMini);
+  d["unit"] = "cm";
+  auto cm = [](json& v) {
+    for (auto& x : v) x = x.get<double>() * 100;
+  };
+  cm(d["object"]["shapes"][0]["half_extents"]);
+  for (auto& g : d["object"]["grasps"]) cm(g["xyz"]);
+  for (const char* end : {"start", "goal"}) {
+    cm(d[end]["object"]["xyz"]);
+    for (auto& [name, b] : d[end]["characters"].items()) b[0] = b[0].get<double>() * 100, b[1] = b[1].get<double>() * 100;
+  }
+  cm(d["environment"][0]["shapes"][0]["half_extents"]);
+  cm(d["environment"][0]["shapes"][0]["xyz"]);
+  d["parameters"] = {{"collision_step", 2}};
+  const Scene metres = parseScene(kMini, "mini.json");
+  const Scene scaled = parseScene(d.dump(), "mini_cm.json");
+  EXPECT_EQ(compareScenes(metres, scaled, 1e-9), "");
+  EXPECT_NEAR(scaled.parameters.collisionStep, 0.02, 1e-12);
+  EXPECT_DOUBLE_EQ(scaled.parameters.vMax, metres.parameters.vMax);  // a default stays in metres
+  d["unit"] = "furlong";
+  EXPECT_REFUSED(d, "/unit", "one of m, dm, cm, mm");
+}
+
 TEST(SceneJson, RefusesBrokenConstraintsAndMissingMeshes) {
   json d = json::parse(kMini);
   d["object"]["constraints"] = {{"keep_horizontal", true}};
