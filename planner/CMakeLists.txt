@@ -7,6 +7,8 @@ add_library(porter_planner
   basic_prm.cpp
   rrt_connect.cpp
   path.cpp
+  linear_local_path.cpp
+  composite_local_path.cpp
   reduced_system.cpp
   cooperative_space.cpp
   reduced_space.cpp

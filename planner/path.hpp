@@ -9,10 +9,17 @@ namespace porter::planner {
 
 struct Path {
   std::vector<VecX> waypoints;
-  /// Length of every local path and their sum, in the space's path length.
-  double length(const Space& space) const;
+  /// The local paths joining them: segments[i] from waypoints[i] to waypoints[i + 1].
+  std::vector<LocalPathPtr> segments;
+
+  /// Waypoints joined by the space's local paths (steered here).
+  static Path through(const Space& space, std::vector<VecX> waypoints);
+  /// Waypoints joined by local paths built already (a query's edges); throws porter::Error when they don't join.
+  static Path along(std::vector<VecX> waypoints, std::vector<LocalPathPtr> segments);
+  /// Sum of the local paths' lengths, in the space's path length.
+  double length() const;
   /// Configuration at arc length s along the path (clamped to [0, length]).
-  VecX at(const Space& space, double s) const;
+  VecX at(double s) const;
 };
 
 /// Random shortcuts (§5.1 uses the same steering methods): `iterations` tries, each joining two random points
@@ -33,7 +40,7 @@ struct Trajectory {
 
 /// SAMPLING: frames at 1/fps from 0 to the duration (the last frame lands on the goal); their number follows
 /// from the duration: floor(duration * fps) + 1, plus one more when the goal falls between frames.
-Trajectory sampleTrajectory(const Space& space, const Path& path, double vMax, double aMax, double fps);
+Trajectory sampleTrajectory(const Path& path, double vMax, double aMax, double fps);
 
 /// Arc length travelled after time t on a trapezoidal (or triangular) profile of total length L.
 double trapezoidArc(double t, double L, double vMax, double aMax);

@@ -101,7 +101,8 @@ bool PathPlanning::computePath(const StopFn& stop) {
     times_.path = secondsSince(t0);
     return false;
   }
-  raw_.waypoints = r.waypoints;
+  // A plugin's planner may hand back waypoints only: their local paths are steered then.
+  raw_ = r.segments.empty() ? Path::through(*space_, r.waypoints) : Path::along(r.waypoints, r.segments);
   rawNodes_ = r.nodes;
   smooth_ = shortcut(*space_, raw_, smoothRng_, options_.shortcutIterations);
   reason_.clear();
@@ -117,14 +118,14 @@ const Trajectory& PathPlanning::sample(double fps) {
     for (const VecX& q : t.frames) bad += !space_->isValid(q);
     return bad;
   };
-  trajectory_ = sampleTrajectory(*space_, smooth_, scene_.parameters.vMax, scene_.parameters.aMax, rate);
+  trajectory_ = sampleTrajectory(smooth_, scene_.parameters.vMax, scene_.parameters.aMax, rate);
   // Local paths are checked every collision step; a frame can still fall where a body grazes an obstacle between
   // two checked configurations. Then the path is smoothed again from the raw one (other shortcuts), and as a last
   // resort the raw path itself is sampled; the first trajectory whose every frame is valid is kept.
   int bad = invalidFrames(trajectory_);
   for (int attempt = 0; bad > 0 && attempt <= magic::kResmoothTries; ++attempt) {
     const Path p = attempt < magic::kResmoothTries ? shortcut(*space_, raw_, smoothRng_, options_.shortcutIterations) : raw_;
-    Trajectory t = sampleTrajectory(*space_, p, scene_.parameters.vMax, scene_.parameters.aMax, rate);
+    Trajectory t = sampleTrajectory(p, scene_.parameters.vMax, scene_.parameters.aMax, rate);
     const int b = invalidFrames(t);
     if (b < bad) smooth_ = p, trajectory_ = std::move(t), bad = b;
   }
@@ -137,7 +138,7 @@ int PathPlanning::rawSegmentAt(const VecX& q) const {
   double bd = 1e300;
   for (int i = 0; i + 1 < static_cast<int>(raw_.waypoints.size()); ++i) {
     for (int k = 0; k <= 10; ++k) {
-      const double d = space_->distance(space_->interpolate(raw_.waypoints[i], raw_.waypoints[i + 1], k / 10.0), q);
+      const double d = space_->distance(raw_.segments[i]->eval(k / 10.0), q);
       if (d < bd) bd = d, best = i;
     }
   }

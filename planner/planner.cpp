@@ -24,23 +24,35 @@ double Planner::progress() const {
   return std::min(1.0, static_cast<double>(stats_.consecutiveFailures) / std::max(1, options_.maxFailures));
 }
 
+void Planner::setRoadmap(Roadmap r) {
+  roadmap_ = std::move(r);
+  for (int e = 0; e < static_cast<int>(roadmap_.edges().size()); ++e) {
+    const RoadmapEdge& ed = roadmap_.edges()[e];
+    if (!ed.path) roadmap_.setPath(e, space_.steer(roadmap_.node(ed.a).q, roadmap_.node(ed.b).q));
+  }
+}
+
 Planner::Link Planner::probe(const VecX& a, const VecX& b) {
   Link l;
   if (space_.distance(a, b) > options_.maxConnectDistance) return l;
-  l.forward = space_.checkMotion(a, b);
-  l.backward = space_.symmetric() ? l.forward : space_.checkMotion(b, a);
+  l.there = space_.steer(a, b);
+  l.forward = space_.checkMotion(*l.there);
+  if (space_.symmetric()) {
+    l.backward = l.forward;
+  } else {
+    l.back = space_.steer(b, a);
+    l.backward = space_.checkMotion(*l.back);
+  }
   return l;
 }
 
 void Planner::addLink(int a, int b, const Link& l) {
-  const VecX& qa = roadmap_.node(a).q;
-  const VecX& qb = roadmap_.node(b).q;
   if (l.forward && l.backward && space_.symmetric()) {
-    roadmap_.addEdge(a, b, space_.pathLength(qa, qb));
+    roadmap_.addEdge(a, b, l.there);
     return;
   }
-  if (l.forward) roadmap_.addEdge(a, b, space_.pathLength(qa, qb), true);
-  if (l.backward) roadmap_.addEdge(b, a, space_.pathLength(qb, qa), true);
+  if (l.forward) roadmap_.addEdge(a, b, l.there, true);
+  if (l.backward) roadmap_.addEdge(b, a, l.back, true);
 }
 
 void Planner::seed(const std::vector<VecX>& chain) {
@@ -135,6 +147,7 @@ QueryResult Planner::query(const VecX& start, const VecX& goal, const StopFn& st
         r.success = true;
         r.nodes = *path;
         for (int n : *path) r.waypoints.push_back(roadmap_.node(n).q);
+        r.segments = roadmap_.localPaths(*path);
         return r;
       }
     }

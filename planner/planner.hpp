@@ -40,6 +40,7 @@ struct QueryResult {
   std::string reason;              ///< why it failed
   std::vector<VecX> waypoints;     ///< start, roadmap nodes..., goal
   std::vector<int> nodes;          ///< the roadmap nodes of the path (for failure recovery)
+  std::vector<LocalPathPtr> segments;  ///< the edges' local paths, waypoints[i] to waypoints[i + 1]
 };
 
 class Planner {
@@ -64,7 +65,8 @@ public:
 
   Roadmap& roadmap() { return roadmap_; }
   const Roadmap& roadmap() const { return roadmap_; }
-  void setRoadmap(Roadmap r) { roadmap_ = std::move(r); }
+  /// Takes a roadmap (a loaded one): its edges without a local path are steered (built when first used).
+  void setRoadmap(Roadmap r);
   const PlannerStats& stats() const { return stats_; }
   Space& space() { return space_; }
 
@@ -73,6 +75,8 @@ protected:
   struct Link {
     bool forward = false;   ///< a to b
     bool backward = false;  ///< b to a
+    LocalPathPtr there;     ///< the local path a to b (steered when a and b are within maxConnectDistance)
+    LocalPathPtr back;      ///< b to a, when checked apart (a space that is not symmetric)
     bool any() const { return forward || backward; }
   };
   /// Tests the local path a→b, and b→a when the space is not symmetric (only within maxConnectDistance).

@@ -159,25 +159,16 @@ std::string ReducedSpace::whyInvalid(const VecX& q) {
   return "";
 }
 
-const CompositePath& ReducedSpace::cached(const VecX& a, const VecX& b) const {
+LocalPathPtr ReducedSpace::steer(const VecX& a, const VecX& b) const {
+  Timed timed(profile_.steerSeconds, tickets_[2]);
   if (paths_.empty()) paths_.resize(std::size_t(1) << magic::kPathCacheBits);
   const std::uint64_t h = hashBits(b, hashBits(a));
   PathSlot& slot = paths_[h & ((std::size_t(1) << magic::kPathCacheBits) - 1)];
   if (slot.hash != h || !slot.path || !sameBits(slot.path->start(), a) || !sameBits(slot.path->end(), b)) {
-    slot.path.emplace(sys_, a, b);
+    slot.path = std::make_shared<const CompositeLocalPath>(sys_, a, b);
     slot.hash = h;
   }
-  return *slot.path;
-}
-
-double ReducedSpace::pathLength(const VecX& a, const VecX& b) const {
-  Timed timed(profile_.steerSeconds, tickets_[2]);
-  return cached(a, b).length();
-}
-
-VecX ReducedSpace::interpolate(const VecX& a, const VecX& b, double t) const {
-  Timed timed(profile_.steerSeconds, tickets_[3]);
-  return cached(a, b).eval(t);
+  return slot.path;
 }
 
 int ReducedSpace::resolutionSteps(double length, double step) const {
@@ -186,9 +177,18 @@ int ReducedSpace::resolutionSteps(double length, double step) const {
   return n + n % 2;
 }
 
-bool ReducedSpace::checkMotion(const VecX& a, const VecX& b) { return checkMotionAt(a, b, 0); }
+bool ReducedSpace::checkMotion(const LocalPath& path) { return checkMotionAt(path, 0); }
 
-bool ReducedSpace::checkMotionAt(const VecX& a, const VecX& b, double step) {
+bool ReducedSpace::checkMotionAt(const LocalPath& local, double step) {
+  // A path this space steered is checked as it is; another one (a caller's own) by this space's steering.
+  const auto* own = dynamic_cast<const CompositeLocalPath*>(&local);
+  LocalPathPtr steered;
+  if (!own || &own->system() != &sys_) {
+    steered = steer(local.start(), local.end());
+    own = static_cast<const CompositeLocalPath*>(steered.get());
+  }
+  const VecX& a = own->start();
+  const VecX& b = own->end();
   ++profile_.motions;
   syncCaches();
   const std::uint64_t h = hashBits(b, hashBits(a)) ^ std::hash<double>{}(step);
@@ -196,9 +196,10 @@ bool ReducedSpace::checkMotionAt(const VecX& a, const VecX& b, double step) {
   if (slot.hash == h && slot.step == step && sameBits(slot.a, a) && sameBits(slot.b, b)) {
     ++profile_.motionCacheHits;
     if (!slot.valid) ++profile_.motionsRejected;
+    if (slot.valid && step == 0) local.setValidated(true);
     return slot.valid;
   }
-  const bool ok = motionValid(a, b, step);
+  const bool ok = motionValid(*own, step);
   if (!ok) ++profile_.motionsRejected;
   // motionValid may have cleared the caches (clearCaches keeps the tables where they are).
   MotionSlot& s = motionCache_[h & ((std::size_t(1) << magic::kMotionCacheBits) - 1)];
@@ -207,6 +208,7 @@ bool ReducedSpace::checkMotionAt(const VecX& a, const VecX& b, double step) {
   s.b = b;
   s.step = step;
   s.valid = ok;
+  if (ok && step == 0) local.setValidated(true);
   return ok;
 }
 
@@ -225,7 +227,9 @@ bool ReducedSpace::middleHolds(const VecX& a, const VecX& b) const {
   return true;
 }
 
-bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
+bool ReducedSpace::motionValid(const CompositeLocalPath& local, double step) {
+  const VecX& a = local.start();
+  const VecX& b = local.end();
   if (!sys_.forwardFeasible(a, b)) return false;
   // Where mannequins and robots carry together, most local paths the lattice guide proposes fail because a
   // robot's Reeds–Shepp curve swings it out of its hold: seen at the middle for the price of that curve alone,
@@ -237,7 +241,7 @@ bool ReducedSpace::motionValid(const VecX& a, const VecX& b, double step) {
   const CompositePath* built;
   {
     Timed timed(profile_.steerSeconds, tickets_[5]);
-    built = &cached(a, b);  // the planner often asked pathLength(a, b) just before
+    built = &local.composite();  // built already when the planner asked its length
   }
   const CompositePath& path = *built;
   if (path.tooSharpForMannequins()) return false;

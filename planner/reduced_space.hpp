@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/collision_world.hpp"
+#include "planner/composite_local_path.hpp"
 #include "planner/cooperative_space.hpp"
 #include "planner/space.hpp"
 
@@ -62,9 +63,10 @@ public:
   VecX sample(Rng& rng) override;
   bool isValid(const VecX& q) override;
   double distance(const VecX& a, const VecX& b) const override { return sys_.distance(a, b); }
-  double pathLength(const VecX& a, const VecX& b) const override;
-  VecX interpolate(const VecX& a, const VecX& b, double t) const override;
-  bool checkMotion(const VecX& a, const VecX& b) override;
+  /// A CompositeLocalPath (built when first used); the same object again while it stays in a small cache.
+  LocalPathPtr steer(const VecX& a, const VecX& b) const override;
+  using Space::checkMotion;
+  bool checkMotion(const LocalPath& path) override;
   bool symmetric() const override { return !sys_.hasForwardOnlyBodies(); }
   std::uint64_t collisionChecks() const override { return world_->checkCount(); }
 
@@ -99,7 +101,8 @@ public:
   /// metres between them; 0: the scene's collision step). Even, so that the middle is one of them.
   int resolutionSteps(double length, double step = 0) const;
   /// checkMotion at a coarser step than the scene's (a search that verifies its answer at the full resolution).
-  bool checkMotionAt(const VecX& a, const VecX& b, double step);
+  bool checkMotionAt(const LocalPath& path, double step);
+  bool checkMotionAt(const VecX& a, const VecX& b, double step) { return checkMotionAt(*steer(a, b), step); }
 
 private:
   /// Validity of one configuration, remembered while the world and the filter stay as they are.
@@ -121,22 +124,21 @@ private:
   bool configurationValid(const VecX& q, bool withFilter = true);
   bool collisionFree(const VecX& q);
   bool collisionFreeUntimed(const VecX& q);
-  bool motionValid(const VecX& a, const VecX& b, double step);
+  bool motionValid(const CompositeLocalPath& path, double step);
   /// The middle of the local path for the object and the bodies that aren't mannequins only, against their
   /// cooperative constraints: false when one of them breaks there (then the path is invalid).
   bool middleHolds(const VecX& a, const VecX& b) const;
   bool passesFilter(const VecX& q);
-  const CompositePath& cached(const VecX& a, const VecX& b) const;
 
   const Scene& scene_;
   ReducedSystem sys_;
   CooperativeSpace coop_;
   std::unique_ptr<CollisionWorld> world_;
-  /// Composite paths built lately, by (start, end): smoothing and the planners ask lengths and points of the
-  /// same local paths again and again, and building one (a Bezier's arc-length table) costs microseconds.
+  /// Local paths steered lately, by (start, end): the guide search checks a step lazily then at full
+  /// resolution, and building one (a Bezier's arc-length table) costs microseconds.
   struct PathSlot {
     std::uint64_t hash = 0;
-    std::optional<CompositePath> path;
+    std::shared_ptr<const CompositeLocalPath> path;
   };
   mutable std::vector<PathSlot> paths_;
   std::vector<VecX> guide_;

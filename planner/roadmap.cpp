@@ -26,11 +26,22 @@ int Roadmap::find(int i) const {
   return i;
 }
 
-int Roadmap::addEdge(int a, int b, double cost, bool directed) {
-  edges_.push_back({a, b, cost, directed, false});
+int Roadmap::addEdge(int a, int b, LocalPathPtr path, bool directed) {
+  if (!path) throw Error("Roadmap::addEdge: no local path for the edge " + std::to_string(a) + "-" + std::to_string(b));
+  const double cost = path->length();
+  return push({a, b, cost, directed, false, std::move(path)});
+}
+
+int Roadmap::addEdge(int a, int b, double cost, bool directed) { return push({a, b, cost, directed, false, nullptr}); }
+
+int Roadmap::push(RoadmapEdge edge) {
+  const int a = edge.a, b = edge.b;
+  if (a < 0 || a >= numNodes() || b < 0 || b >= numNodes())
+    throw Error("Roadmap::addEdge: node " + std::to_string(a < 0 || a >= numNodes() ? a : b) + " does not exist");
+  edges_.push_back(std::move(edge));
   const int e = static_cast<int>(edges_.size()) - 1;
-  adjacency_.at(a).push_back(e);
-  adjacency_.at(b).push_back(e);
+  adjacency_[a].push_back(e);
+  adjacency_[b].push_back(e);
   const int ra = find(a), rb = find(b);
   if (ra != rb) parent_[ra] = rb;
   return e;
@@ -117,6 +128,25 @@ std::optional<std::vector<int>> Roadmap::shortestPath(int a, int b, const std::f
   return path;
 }
 
+std::vector<LocalPathPtr> Roadmap::localPaths(const std::vector<int>& nodes) const {
+  std::vector<LocalPathPtr> paths;
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    const int u = nodes[k], v = nodes[k + 1];
+    const RoadmapEdge* found = nullptr;
+    for (int e : adjacency_.at(u)) {
+      const RoadmapEdge& ed = edges_[e];
+      const bool forward = ed.a == u && ed.b == v, backward = !ed.directed && ed.a == v && ed.b == u;
+      // One steered from u is taken as it is; any other is its reversal (steered from u too).
+      if (forward || (backward && !found)) found = &ed;
+      if (forward) break;
+    }
+    if (!found) throw Error("Roadmap::localPaths: no edge from node " + std::to_string(u) + " to " + std::to_string(v));
+    if (!found->path) throw Error("Roadmap::localPaths: the edge " + std::to_string(u) + "-" + std::to_string(v) + " has no local path");
+    paths.push_back(found->pathFrom(u));
+  }
+  return paths;
+}
+
 void Roadmap::removeQueryNodes() {
   // Query nodes are always the last ones added.
   int keep = numNodes();
@@ -131,9 +161,9 @@ void Roadmap::removeQueryNodes() {
   parent_.resize(keep);
   for (int i = 0; i < keep; ++i) parent_[i] = i;
   componentsStale_ = false;
-  for (const RoadmapEdge& e : edges) {
+  for (RoadmapEdge& e : edges) {
     if (e.removed) continue;
-    addEdge(e.a, e.b, e.cost, e.directed);
+    push(std::move(e));
   }
 }
 

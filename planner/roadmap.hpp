@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/math.hpp"
+#include "planner/local_path.hpp"
 
 namespace porter::planner {
 
@@ -19,16 +20,23 @@ struct RoadmapNode {
 
 struct RoadmapEdge {
   int a = -1, b = -1;
-  double cost = 0;
+  double cost = 0;        ///< the local path's length
   bool directed = false;  ///< only from a to b (a forward-only walker can't walk the local path back)
   bool removed = false;   ///< failure recovery (§5.4) removes edges without renumbering
+  LocalPathPtr path;      ///< from node a to node b, as steered and checked (a loaded roadmap's come later)
+  /// The local path from node `from` (one of a and b) to the other end.
+  LocalPathPtr pathFrom(int from) const { return from == a ? path : path->reversed(); }
 };
 
 class Roadmap {
 public:
   int addNode(const VecX& q, NodeKind kind);
-  /// An edge a-b; `directed`: usable from a to b only.
+  /// An edge a-b along `path` (from node a's configuration to node b's), its length the cost; `directed`:
+  /// usable from a to b only.
+  int addEdge(int a, int b, LocalPathPtr path, bool directed = false);
+  /// An edge whose local path is not built yet (a roadmap read from a file): setPath gives it one.
   int addEdge(int a, int b, double cost, bool directed = false);
+  void setPath(int edge, LocalPathPtr path) { edges_.at(edge).path = std::move(path); }
   /// Removes every edge joining a and b (either direction); false when there is none.
   bool removeEdge(int a, int b);
 
@@ -48,6 +56,9 @@ public:
 
   /// Shortest path by A* with heuristic h(i) (must not overestimate); node indices from a to b, or nothing.
   std::optional<std::vector<int>> shortestPath(int a, int b, const std::function<double(int)>& h = nullptr) const;
+  /// The local paths along a chain of nodes joined by live edges (each usable in the chain's direction), from
+  /// the edges: nodes[k] to nodes[k + 1]. Throws porter::Error when two of them are not joined.
+  std::vector<LocalPathPtr> localPaths(const std::vector<int>& nodes) const;
 
   /// Drops query nodes and their edges (after a query, to keep the learned roadmap clean).
   void removeQueryNodes();
@@ -58,6 +69,7 @@ public:
   static Roadmap load(const std::string& path, const std::string& fingerprint);
 
 private:
+  int push(RoadmapEdge edge);
   void rebuildComponents() const;
   std::vector<RoadmapNode> nodes_;
   std::vector<RoadmapEdge> edges_;

@@ -52,6 +52,7 @@ public:
         if (path) {
           r.nodes = *path;
           for (int n : *path) r.waypoints.push_back(roadmap_.node(n).q);
+          r.segments = roadmap_.localPaths(*path);
         }
         return r;
       }
@@ -62,11 +63,20 @@ public:
   }
 
 private:
-  int add(const VecX& q, int tree, int parent) {
+  /// A node at q; with a parent, joined to it by `fromParent` (the local path from the parent to q).
+  int add(const VecX& q, int tree, int parent, LocalPathPtr fromParent = nullptr) {
     const int n = roadmap_.addNode(q, parent < 0 ? NodeKind::Query : NodeKind::Guard);
     tree_.push_back(tree);
-    if (parent >= 0) roadmap_.addEdge(parent, n, space_.pathLength(roadmap_.node(parent).q, q));
+    if (parent >= 0) roadmap_.addEdge(parent, n, std::move(fromParent));
     return n;
+  }
+
+  /// The local path the tree grows along between its node qn and q (from qn for the start tree, into qn for the
+  /// goal tree), checked; nothing when it is invalid.
+  LocalPathPtr grow(int tree, const VecX& qn, const VecX& q) {
+    LocalPathPtr p = tree == 0 ? space_.steer(qn, q) : space_.steer(q, qn);
+    if (!space_.checkMotion(*p)) return nullptr;
+    return p;
   }
 
   int nearestIn(int tree, const VecX& q) const {
@@ -90,12 +100,13 @@ private:
     // the local path from the target into qn (what matters for forward-only walkers).
     const double f = options_.rrtStep / d;
     const VecX q = d <= options_.rrtStep ? target
-                   : tree == 0 ? space_.interpolate(qn, target, f)
-                               : space_.interpolate(target, qn, 1 - f);
+                   : tree == 0 ? space_.steer(qn, target)->eval(f)
+                               : space_.steer(target, qn)->eval(1 - f);
     if (!space_.isValid(q)) return -1;
-    const bool ok = tree == 0 ? space_.checkMotion(qn, q) : space_.checkMotion(q, qn);
-    if (!ok) return -1;
-    return add(q, tree, near);
+    const LocalPathPtr p = grow(tree, qn, q);
+    if (!p) return -1;
+    // The edge keeps the path from the parent (the goal tree's is steered that way, as its cost always was).
+    return add(q, tree, near, tree == 0 ? p : p->reversed());
   }
 
   /// Extends tree `tree` towards q until it reaches it (joining the trees) or is blocked.
@@ -105,9 +116,9 @@ private:
       const VecX& qn = roadmap_.node(near).q;
       const double d = space_.distance(qn, q);
       if (d <= options_.rrtStep) {
-        const bool ok = tree == 0 ? space_.checkMotion(qn, q) : space_.checkMotion(q, qn);
-        if (!ok) return false;
-        roadmap_.addEdge(near, other, space_.pathLength(qn, q));
+        const LocalPathPtr p = grow(tree, qn, q);
+        if (!p) return false;
+        roadmap_.addEdge(near, other, tree == 0 ? p : p->reversed());
         return true;
       }
       const int n = extend(tree, q);

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "core/math.hpp"
+#include "planner/local_path.hpp"
 
 namespace porter::planner {
 
@@ -17,15 +18,14 @@ public:
   virtual VecX sample(Rng& rng) = 0;
   /// Collision-free and within the constraints. Counts its collision checks.
   virtual bool isValid(const VecX& q) = 0;
-  /// Metric used for neighbours and as the A* heuristic (a lower bound of pathLength).
+  /// Metric used for neighbours and as the A* heuristic (a lower bound of a local path's length).
   virtual double distance(const VecX& a, const VecX& b) const = 0;
-  /// Length of the local path of the steering method from a to b (the edge cost).
-  virtual double pathLength(const VecX& a, const VecX& b) const = 0;
-  /// Configuration at fraction t in [0, 1] of the local path from a to b (every body on its own curve,
-  /// one shared parameter). interpolate(a, b, 0) = a, interpolate(a, b, 1) = b.
-  virtual VecX interpolate(const VecX& a, const VecX& b, double t) const = 0;
-  /// Whether the local path from a to b is valid; its ends are assumed valid. Counts its checks.
-  virtual bool checkMotion(const VecX& a, const VecX& b) = 0;
+  /// The local path of the steering method from a to b (every body on its own curve, one shared parameter).
+  virtual LocalPathPtr steer(const VecX& a, const VecX& b) const = 0;
+  /// Whether local path `path` (one this space steered) is valid; its ends are assumed valid. Counts its checks.
+  virtual bool checkMotion(const LocalPath& path) = 0;
+  /// checkMotion of the local path from a to b.
+  bool checkMotion(const VecX& a, const VecX& b) { return checkMotion(*steer(a, b)); }
   /// True when the local path from b to a is the path from a to b reversed (false for forward-only walkers).
   virtual bool symmetric() const { return true; }
   /// Collision checks made so far.

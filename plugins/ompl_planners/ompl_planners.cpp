@@ -188,14 +188,15 @@ public:
       const int n = roadmap_.addNode(q, i == 0 || i + 1 == path.getStateCount() ? planner::NodeKind::Query
                                                                                   : planner::NodeKind::Guard);
       if (n > 0) {
-        const VecX& a = roadmap_.node(n - 1).q;
+        const planner::LocalPathPtr local = space_.steer(roadmap_.node(n - 1).q, q);
         // Undirected planners (PRM) may have checked an edge the other way only: such a path is not a path.
-        if (!space_.symmetric() && !space_.checkMotion(a, q)) {
+        if (!space_.symmetric() && !space_.checkMotion(*local)) {
           r.reason = name() + " returned a local path that is only valid backwards (a forward-only walker)";
           stats_.collisionChecks = space_.collisionChecks();
           return r;
         }
-        roadmap_.addEdge(n - 1, n, space_.pathLength(a, q), !space_.symmetric());
+        roadmap_.addEdge(n - 1, n, local, !space_.symmetric());
+        r.segments.push_back(local);
       }
       r.waypoints.push_back(q);
       r.nodes.push_back(n);

@@ -21,7 +21,7 @@ public:
     const VecX c = s_.toVec(near);
     const VecX q = s_.space().sample(s_.rng());
     const double d = s_.space().distance(c, q);
-    s_.fromVec(d <= distance || d <= 0 ? q : s_.space().interpolate(c, q, distance / d), state);
+    s_.fromVec(d <= distance || d <= 0 ? q : s_.space().steer(c, q)->eval(distance / d), state);
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override {
     sampleUniformNear(state, mean, std::abs(s_.rng().normal() * stdDev));
@@ -70,17 +70,18 @@ public:
   }
   bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& lastValid) const override {
     const VecX qa = s_.toVec(a), qb = s_.toVec(b);
-    if (s_.space().checkMotion(qa, qb) && (!bothWays_ || s_.space().checkMotion(qb, qa))) return true;
+    const planner::LocalPathPtr ab = s_.space().steer(qa, qb);
+    if (s_.space().checkMotion(*ab) && (!bothWays_ || s_.space().checkMotion(qb, qa))) return true;
     // The Space only answers for whole local paths: the last valid point is found on the same path, checking
     // the path up to each step.
     double last = 0;
     for (int k = 1; k < magic::kLastValidSteps; ++k) {
       const double t = static_cast<double>(k) / magic::kLastValidSteps;
-      const VecX q = s_.space().interpolate(qa, qb, t);
+      const VecX q = ab->eval(t);
       if (!s_.space().isValid(q) || !s_.space().checkMotion(qa, q)) break;
       last = t;
     }
-    if (lastValid.first) s_.fromVec(s_.space().interpolate(qa, qb, last), lastValid.first);
+    if (lastValid.first) s_.fromVec(ab->eval(last), lastValid.first);
     lastValid.second = last;
     return false;
   }
@@ -129,7 +130,7 @@ void SpaceAdapter::fromVec(const VecX& q, ob::State* s) const {
 double SpaceAdapter::distance(const ob::State* a, const ob::State* b) const { return space_.distance(toVec(a), toVec(b)); }
 
 void SpaceAdapter::interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const {
-  fromVec(space_.interpolate(toVec(from), toVec(to), t), state);
+  fromVec(space_.steer(toVec(from), toVec(to))->eval(t), state);
 }
 
 ob::StateSamplerPtr SpaceAdapter::allocDefaultStateSampler() const { return std::make_shared<Sampler>(this); }

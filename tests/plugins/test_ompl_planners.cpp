@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/scene_json.hpp"
+#include "planner/linear_local_path.hpp"
 #include "planner/path_planning.hpp"
 #include "planner/planner.hpp"
 #include "planner/reduced_space.hpp"
@@ -30,13 +31,13 @@ public:
     return true;
   }
   double distance(const VecX& a, const VecX& b) const override { return (a - b).norm(); }
-  double pathLength(const VecX& a, const VecX& b) const override { return (a - b).norm(); }
-  VecX interpolate(const VecX& a, const VecX& b, double t) const override { return a + t * (b - a); }
-  bool checkMotion(const VecX& a, const VecX& b) override {
+  LocalPathPtr steer(const VecX& a, const VecX& b) const override { return std::make_shared<LinearLocalPath>(a, b); }
+  using Space::checkMotion;
+  bool checkMotion(const LocalPath& path) override {
     ++motions;
-    const int n = std::max(2, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
+    const int n = std::max(2, static_cast<int>(std::ceil(path.length() / 0.005)));
     for (int i = 1; i < n; ++i)
-      if (!isValid(interpolate(a, b, double(i) / n))) return false;
+      if (!isValid(path.eval(double(i) / n))) return false;
     return true;
   }
   std::uint64_t collisionChecks() const override { return checks; }

@@ -20,6 +20,7 @@ gtest_discover_tests(porter_unit_core DISCOVERY_MODE PRE_TEST)
 add_executable(porter_unit_planner
   test_planner_module.cpp
   test_planners.cpp
+  test_local_path.cpp
   test_reduced_space.cpp
   test_local_path_validator.cpp
   test_reeds_shepp.cpp

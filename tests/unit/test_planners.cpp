@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "planner/path.hpp"
+#include "planner/linear_local_path.hpp"
 #include "planner/planner.hpp"
 
 using namespace porter;
@@ -25,12 +26,12 @@ public:
     return true;
   }
   double distance(const VecX& a, const VecX& b) const override { return (a - b).norm(); }
-  double pathLength(const VecX& a, const VecX& b) const override { return (a - b).norm(); }
-  VecX interpolate(const VecX& a, const VecX& b, double t) const override { return a + t * (b - a); }
-  bool checkMotion(const VecX& a, const VecX& b) override {
-    const int n = std::max(2, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
+  LocalPathPtr steer(const VecX& a, const VecX& b) const override { return std::make_shared<LinearLocalPath>(a, b); }
+  using Space::checkMotion;
+  bool checkMotion(const LocalPath& path) override {
+    const int n = std::max(2, static_cast<int>(std::ceil(path.length() / 0.005)));
     for (int i = 1; i < n; ++i)
-      if (!isValid(interpolate(a, b, double(i) / n))) return false;
+      if (!isValid(path.eval(double(i) / n))) return false;
     return true;
   }
   std::uint64_t collisionChecks() const override { return checks; }
@@ -186,19 +187,24 @@ TEST(Path, ShortcutKeepsValidityAndShortens) {
   p->learn();
   const QueryResult r = p->query(kStart, kGoal);
   ASSERT_TRUE(r.success);
-  Path path{r.waypoints};
+  const Path path = Path::along(r.waypoints, r.segments);
   Rng rng(1);
   const Path s = shortcut(w, path, rng, 200);
-  EXPECT_LE(s.length(w), path.length(w) + 1e-12);
+  EXPECT_LE(s.length(), path.length() + 1e-12);
+  ASSERT_EQ(s.segments.size() + 1, s.waypoints.size());
+  for (std::size_t i = 0; i < s.segments.size(); ++i) {
+    EXPECT_EQ(s.segments[i]->start(), s.waypoints[i]);
+    EXPECT_EQ(s.segments[i]->end(), s.waypoints[i + 1]);
+  }
   EXPECT_TRUE(pathIsValid(w, s.waypoints));
   EXPECT_TRUE(s.waypoints.back().isApprox(VecX(kGoal)));
 }
 
 TEST(Trajectory, RespectsSpeedAndAccelerationAndFrameCount) {
   WallWorld w;
-  Path path{{Vec2(0.1, 0.1), Vec2(0.1, 0.9), Vec2(0.2, 0.9)}};
+  const Path path = Path::through(w, {Vec2(0.1, 0.1), Vec2(0.1, 0.9), Vec2(0.2, 0.9)});
   const double v = 0.5, a = 1.0, fps = 25;
-  const Trajectory t = sampleTrajectory(w, path, v, a, fps);
+  const Trajectory t = sampleTrajectory(path, v, a, fps);
   EXPECT_NEAR(t.length, 0.9, 1e-12);
   EXPECT_NEAR(t.duration, 0.9 / v + v / a, 1e-12);
   EXPECT_EQ(t.frames.size(), static_cast<std::size_t>(std::floor(t.duration * fps)) + 1 +
