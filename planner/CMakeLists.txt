@@ -12,6 +12,13 @@ add_library(porter_planner
   reduced_system.cpp
   cooperative_space.cpp
   reduced_space.cpp
+  guided_sampler.cpp
+  reduced_configuration_validator.cpp
+  reduced_motion_validator.cpp
+  caching_configuration_validator.cpp
+  caching_motion_validator.cpp
+  caching_steering.cpp
+  validity_profiler.cpp
   path_planning.cpp
   guide_path.cpp
   steering/local_path.cpp

@@ -1,6 +1,9 @@
 #pragma once
-// The configuration space a planner explores, seen through one small interface (OMPL's validity checker and
-// motion validator roles, composed). The reduced cooperative system implements it; tests use simple spaces.
+// The configuration space a planner explores, seen through one small facade over the roles OMPL separates: a
+// sampler (configuration_sampler.hpp), a configuration validator and a motion validator
+// (configuration_validator.hpp, motion_validator.hpp), and the steering method that builds local paths
+// (configuration_steering.hpp). The reduced cooperative system composes them (reduced_space.hpp); tests implement
+// the facade directly on simple spaces.
 #include <cstdint>
 
 #include "core/math.hpp"

@@ -21,6 +21,7 @@ add_executable(porter_unit_planner
   test_planner_module.cpp
   test_planners.cpp
   test_local_path.cpp
+  test_validity_caches.cpp
   test_reduced_space.cpp
   test_local_path_validator.cpp
   test_reeds_shepp.cpp
