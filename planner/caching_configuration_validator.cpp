@@ -10,8 +10,7 @@ CachingConfigurationValidator::CachingConfigurationValidator(StagedConfiguration
   clearIfStale();
 }
 
-void CachingConfigurationValidator::clearIfStale() {
-  if (!slots_.empty() && cleared_ == generation_.generation()) return;
+void CachingConfigurationValidator::clear() {
   slots_.assign(std::size_t(1) << magic::kPointCacheBits, Slot{});
   cleared_ = generation_.generation();
 }

@@ -32,7 +32,10 @@ private:
     bool collisionFree = false;  ///< bounds, constraints and collisions
     bool filterKnown = false, filterOk = false;
   };
-  void clearIfStale();
+  void clearIfStale() {
+    if (slots_.empty() || cleared_ != generation_.generation()) clear();
+  }
+  void clear();
 
   StagedConfigurationValidator& inner_;
   CacheGeneration& generation_;

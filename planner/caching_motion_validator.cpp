@@ -12,8 +12,7 @@ CachingMotionValidator::CachingMotionValidator(MotionValidator& inner, CacheGene
   clearIfStale();
 }
 
-void CachingMotionValidator::clearIfStale() {
-  if (!slots_.empty() && cleared_ == generation_.generation()) return;
+void CachingMotionValidator::clear() {
   slots_.assign(std::size_t(1) << magic::kMotionCacheBits, Slot{});
   cleared_ = generation_.generation();
 }

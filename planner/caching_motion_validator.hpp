@@ -29,7 +29,10 @@ private:
     double step = -1;
     bool valid = false;
   };
-  void clearIfStale();
+  void clearIfStale() {
+    if (slots_.empty() || cleared_ != generation_.generation()) clear();
+  }
+  void clear();
 
   MotionValidator& inner_;
   CacheGeneration& generation_;

@@ -81,7 +81,7 @@ protected:
   };
   /// Tests the local path a→b, and b→a when the space is not symmetric (only within maxConnectDistance).
   Link probe(const VecX& a, const VecX& b);
-  /// Adds the edges of a probed link between nodes a and b.
+  /// Adds the edges of a link probed from node a's configuration to node b's; the edges keep its local paths.
   void addLink(int a, int b, const Link& link);
   /// Indices of roadmap nodes sorted by distance to q (the first `k`; all when k < 0).
   std::vector<int> nearest(const VecX& q, int k) const;

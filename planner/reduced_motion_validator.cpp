@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 namespace porter::planner {
 
@@ -21,7 +22,8 @@ int ReducedMotionValidator::resolutionSteps(double length, double step) const {
 }
 
 bool ReducedMotionValidator::checkMotion(const LocalPath& path, double step) {
-  const auto* own = dynamic_cast<const CompositeLocalPath*>(&path);
+  // CompositeLocalPath is final: comparing types is enough, and cheaper than a dynamic_cast on every check.
+  const auto* own = typeid(path) == typeid(CompositeLocalPath) ? static_cast<const CompositeLocalPath*>(&path) : nullptr;
   if (own && &own->system() == &sys_) {
     const bool ok = valid(*own, step);
     if (ok && step == 0) path.setValidated(true);

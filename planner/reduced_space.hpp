@@ -63,7 +63,10 @@ public:
   int resolutionSteps(double length, double step = 0) const { return motions_.resolutionSteps(length, step); }
   /// checkMotion at a coarser step than the scene's (a search that verifies its answer at the full resolution).
   bool checkMotionAt(const LocalPath& path, double step);
-  bool checkMotionAt(const VecX& a, const VecX& b, double step) { return checkMotionAt(*steer(a, b), step); }
+  /// The local path from a to b, steered for this check alone (its answer may come from the cache, which needs no
+  /// path; the guide search asks of many steps once).
+  bool checkMotionAt(const VecX& a, const VecX& b, double step) { return checkMotionAt(CompositeLocalPath(sys_, a, b), step); }
+  bool checkMotion(const VecX& a, const VecX& b) { return checkMotionAt(a, b, 0); }
 
 private:
   const Scene& scene_;
