@@ -12,7 +12,6 @@
 #include <tuple>
 
 #include "gui/osg_convert.hpp"
-#include "planner/composite_local_path.hpp"
 
 namespace porter::gui {
 
@@ -122,17 +121,17 @@ RoadmapDrawing::RoadmapDrawing(const pl::ReducedSystem& sys)
   root_->addChild(model_);
 }
 
-void RoadmapDrawing::addCurves(Lines& l, const pl::LocalPathPtr& kept, const porter::VecX& a, const porter::VecX& b,
-                               const osg::Vec4& objectColour, float baseShade) const {
-  const pl::LocalPathPtr path = kept ? kept : std::make_shared<pl::CompositeLocalPath>(sys_, a, b);
-  const int n = std::clamp(static_cast<int>(std::ceil(path->length() * magic::kCurvePointsPerMetre)) + 1,
+void RoadmapDrawing::addCurves(Lines& l, const porter::VecX& a, const porter::VecX& b, const osg::Vec4& objectColour,
+                               float baseShade) const {
+  const pl::CompositePath path = sys_.steer(a, b);
+  const int n = std::clamp(static_cast<int>(std::ceil(path.length() * magic::kCurvePointsPerMetre)) + 1,
                            magic::kCurveMinPoints, magic::kCurveMaxPoints);
   const int bodies = 1 + sys_.numCharacters();
   std::vector<osg::Vec3> previous(bodies);
   const osg::Vec4 baseColour(objectColour.r() * baseShade + (1 - baseShade), objectColour.g() * baseShade + (1 - baseShade),
                              objectColour.b() * baseShade + (1 - baseShade), objectColour.a());
   for (int i = 0; i < n; ++i) {
-    const porter::VecX q = i == 0 ? path->start() : i == n - 1 ? path->end() : path->eval(double(i) / (n - 1));
+    const porter::VecX q = i == 0 ? a : i == n - 1 ? b : path.eval(double(i) / (n - 1));
     for (int k = 0; k < bodies; ++k) {
       osg::Vec3 p;
       if (k == 0) p.set(q[0], q[1], q[2]);
@@ -173,7 +172,7 @@ void RoadmapDrawing::update(const pl::Roadmap& roadmap) {
   for (int e = edges_; e < total; ++e) {
     const pl::RoadmapEdge& edge = roadmap.edges()[e];
     if (edge.removed) continue;
-    addCurves(edgeLines_, edge.path, roadmap.node(edge.a).q, roadmap.node(edge.b).q, kEdgeColour, 0.35f);
+    addCurves(edgeLines_, roadmap.node(edge.a).q, roadmap.node(edge.b).q, kEdgeColour, 0.35f);
   }
   nodes_ = roadmap.numNodes();
   edges_ = total;
@@ -187,8 +186,7 @@ void RoadmapDrawing::setPaths(const pl::Path& raw, const pl::Path& smoothed) {
     lines->points->clear();
     lines->colours->clear();
     for (std::size_t i = 1; i < path->waypoints.size(); ++i)
-      addCurves(*lines, i - 1 < path->segments.size() ? path->segments[i - 1] : nullptr, path->waypoints[i - 1],
-                path->waypoints[i], colour, 0.6f);
+      addCurves(*lines, path->waypoints[i - 1], path->waypoints[i], colour, 0.6f);
     commit(*lines);
   }
 }

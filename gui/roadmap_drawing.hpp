@@ -59,10 +59,9 @@ private:
   };
   static Lines makeLines(GLenum mode, float width);
   static void commit(Lines& l);
-  /// Appends the curves of every body along a local path to `l` (GL_LINES pairs): the one an edge or a path
-  /// keeps, else the one steered from a to b.
-  void addCurves(Lines& l, const porter::planner::LocalPathPtr& kept, const porter::VecX& a, const porter::VecX& b,
-                 const osg::Vec4& objectColour, float baseShade) const;
+  /// Appends the curves of every body along the local path a→b to `l` (GL_LINES pairs).
+  void addCurves(Lines& l, const porter::VecX& a, const porter::VecX& b, const osg::Vec4& objectColour,
+                 float baseShade) const;
 
   const porter::planner::ReducedSystem& sys_;
   osg::ref_ptr<osg::Group> root_, roadmap_, paths_;
