@@ -8,9 +8,18 @@ add_library(porter_planner
   basic_prm.cpp
   rrt_connect.cpp
   path.cpp
+  linear_local_path.cpp
+  composite_local_path.cpp
   reduced_system.cpp
   cooperative_space.cpp
   reduced_space.cpp
+  guided_sampler.cpp
+  reduced_configuration_validator.cpp
+  reduced_motion_validator.cpp
+  caching_configuration_validator.cpp
+  caching_motion_validator.cpp
+  caching_steering.cpp
+  validity_profiler.cpp
   path_planning.cpp
   path_failure.cpp
   guide_path.cpp

@@ -41,6 +41,7 @@ struct QueryResult {
   std::string reason;              ///< why it failed
   std::vector<VecX> waypoints;     ///< start, roadmap nodes..., goal
   std::vector<int> nodes;          ///< the roadmap nodes of the path (for failure recovery)
+  std::vector<LocalPathPtr> segments;  ///< the edges' local paths, waypoints[i] to waypoints[i + 1]
 };
 
 class Planner {
@@ -66,7 +67,8 @@ public:
 
   Roadmap& roadmap() { return roadmap_; }
   const Roadmap& roadmap() const { return roadmap_; }
-  void setRoadmap(Roadmap r) { roadmap_ = std::move(r); }
+  /// Takes a roadmap (a loaded one): its edges without a local path are steered (built when first used).
+  void setRoadmap(Roadmap r);
   const PlannerStats& stats() const { return stats_; }
   Space& space() { return space_; }
   const PlannerOptions& options() const { return options_; }
@@ -78,12 +80,14 @@ protected:
   struct Link {
     bool forward = false;   ///< a to b
     bool backward = false;  ///< b to a
+    LocalPathPtr there;     ///< the local path a to b (steered when a and b are within maxConnectDistance)
+    LocalPathPtr back;      ///< b to a, when checked apart (a space that is not symmetric)
     bool any() const { return forward || backward; }
   };
   /// Tests the local path a→b, and b→a when the space is not symmetric (only within maxConnectDistance when
   /// capped).
   Link probe(const VecX& a, const VecX& b, bool capped = true);
-  /// Adds the edges of a probed link between nodes a and b.
+  /// Adds the edges of a link probed from node a's configuration to node b's; the edges keep its local paths.
   void addLink(int a, int b, const Link& link);
   /// Indices of roadmap nodes sorted by distance to q (the first `k`; all when k < 0).
   std::vector<int> nearest(const VecX& q, int k) const;
