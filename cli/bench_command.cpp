@@ -1,7 +1,6 @@
 // porter bench [SCENES...] [--runs N] [--planner NAME]... [--json FILE]: the paper's timing tables, measured here.
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/progress_printer.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "core/scene_json.hpp"
@@ -227,7 +227,7 @@ int runBench(const std::vector<std::string>& args) {
       }
     }
   }
-  std::ofstream(jsonOut) << all.dump(1) << "\n";
+  writeFileAtomically(jsonOut, all.dump(1) + "\n");
   std::cout << "\nvalidity profile, median (min–max):\n";
   for (const std::string& p : profiles) std::cout << "  " << p << "\n";
   std::cout << "\nmedian (min–max) over " << runs << " runs with seeds 1.." << runs

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -20,6 +19,7 @@
 #include "cli/gltf_verify.hpp"
 #include "cli/options.hpp"
 #include "cli/progress_printer.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "tools/scene_families/scene_families.hpp"
 
@@ -213,10 +213,7 @@ int runFamilyBench(const std::vector<std::string>& args) {
                       {"generated", r.generated}, {"planned", r.planned}, {"tuned", r.tuned}, {"verify_clean", r.clean},
                       {"stage_one_s", r.stageOne}, {"total_s", r.total}, {"verify_s", r.verifySeconds},
                       {"collision_checks", r.checks}, {"retries", r.retries}, {"reason", r.reason}});
-    std::ofstream out(jsonOut);
-    if (!out) throw Error(jsonOut, "", "cannot write the JSON report");
-    out << j.dump(1) << "\n";
-    if (!out) throw Error(jsonOut, "", "writing the JSON report failed");
+    writeFileAtomically(jsonOut, j.dump(1) + "\n");
     std::cout << "wrote " << jsonOut << "\n";
   }
   return 0;

@@ -1,11 +1,11 @@
 // porter import-ompl PROBLEM.cfg --out SCENE.json: an OMPL.app rigid-body problem as a Porter scene (the robot
 // mesh carried by no one), checked by loading it back.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/ompl_problem.hpp"
 #include "core/scene_json.hpp"
@@ -23,11 +23,7 @@ int runImportOmpl(const std::vector<std::string>& args) {
   const nlohmann::json scene = omplProblemToScene(p, out, warnings);
   const std::filesystem::path outPath(out);
   if (outPath.has_parent_path()) std::filesystem::create_directories(outPath.parent_path());
-  {
-    std::ofstream f(out);
-    if (!f) throw Error(out, "", "cannot write the scene file");
-    f << scene.dump(2) << "\n";
-  }
+  writeFileAtomically(out, scene.dump(2) + "\n");
   // Read back: the meshes load and the scene is one Porter accepts.
   const Scene s = loadScene(out);
   for (const std::string& w : warnings) std::cerr << "porter import-ompl: warning: " << w << "\n";

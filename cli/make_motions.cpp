@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -16,6 +15,7 @@
 #include "animation/motion/clip_analysis.hpp"
 #include "animation/motion/gait_model.hpp"
 #include "animation/motion/retarget.hpp"
+#include "core/atomic_file.hpp"
 #include "core/character.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
             << 100 * fs.mean << " / " << 100 * fs.max << " |\n";
     }
     if (names.empty()) {
-      std::ofstream readme(out + "/README.md");
+      std::ostringstream readme;
       readme << "# Built-in motion library\n\n"
                 "Walking clips on the mannequin (data/characters/mannequin.json), the sources of the locomotion\n"
                 "controller (paper §3.2.2, Fig. 1; §6.1 used two straight walks at different speeds and two 45-degree\n"
@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
              << table.str()
              << "\n`cmu_joint_map.json` maps the 19-joint skeleton of the CMU walking clips in shared/data/mocap onto\n"
                 "the mannequin for animation/motion/retarget.hpp.\n";
+      writeFileAtomically(out + "/README.md", readme.str());
     }
   } catch (const std::exception& e) {
     std::cerr << "porter_make_motions: " << e.what() << "\n";

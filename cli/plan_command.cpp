@@ -1,6 +1,5 @@
 // porter plan SCENE [--stage plan|animate|tune] ...: Algorithm 3 from the command line; tune (all stages) is the default.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -8,6 +7,7 @@
 #include "cli/options.hpp"
 #include "cli/outcome_json.hpp"
 #include "cli/progress_printer.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/scene_json.hpp"
 #include "animation/export/bvh_export.hpp"
@@ -21,11 +21,7 @@ namespace {
 
 nlohmann::json vec(const VecX& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
-void writeJson(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  if (!out) throw Error(path, "", "cannot write the file");
-  out << j.dump(1) << "\n";
-}
+void writeJson(const std::string& path, const nlohmann::json& j) { writeFileAtomically(path, j.dump(1) + "\n"); }
 
 }  // namespace
 

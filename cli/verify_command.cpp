@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -15,6 +14,7 @@
 #include "cli/gltf_reader.hpp"
 #include "cli/gltf_verify.hpp"
 #include "cli/options.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace porter::cli {
@@ -229,10 +229,7 @@ int runVerify(const std::vector<std::string>& args) {
     j["horizontal"] = {{"checked", rep.horizontalChecked},
                        {"max_tilt_rad", rep.maxTilt},
                        {"frames_over_tolerance", rep.tiltedFrames}};
-    std::ofstream out(jsonPath);
-    if (!out) throw Error(jsonPath, "", "cannot open the JSON report for writing");
-    out << j.dump(2) << "\n";
-    if (!out) throw Error(jsonPath, "", "cannot write the JSON report");
+    writeFileAtomically(jsonPath, j.dump(2) + "\n");
   }
   return rep.clean() ? 0 : kExitIntersecting;
 }

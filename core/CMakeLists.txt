@@ -2,6 +2,8 @@
 # Sources are listed explicitly; add one line per new file.
 add_library(porter_core
   error.cpp
+  atomic_file.cpp
+  stable_hash.cpp
   math.cpp
   paths.cpp
   json_reader.cpp

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/json_reader.hpp"
 #include "core/paths.hpp"
@@ -565,12 +566,7 @@ void saveScene(const Scene& scene, const std::string& path) {
         if (c.type.find('/') != std::string::npos || c.type.ends_with(".json")) rebase(c.type);
     }
   }
-  const std::string text = sceneToText(s);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path, "", "cannot write the scene file");
-  out << text;
-  out.close();
-  if (!out) throw Error(path, "", "writing the scene file failed");
+  writeFileAtomically(path, sceneToText(s));
 }
 
 }  // namespace porter

@@ -7,6 +7,7 @@
 
 #include <exception>
 
+#include "core/atomic_file.hpp"
 #include "core/scene_json.hpp"
 #include "gui/scene_document.hpp"
 
@@ -59,8 +60,12 @@ bool Autosave::saveNow() {
     emit error(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
-  QFile f(originFile());
-  if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(doc_->file().toUtf8());
+  try {
+    const QByteArray origin = doc_->file().toUtf8();
+    porter::writeFileAtomically(originFile().toStdString(), std::string_view(origin.constData(), origin.size()));
+  } catch (const std::exception& e) {
+    emit error(tr("Autosave: %1").arg(QString::fromStdString(e.what())));
+  }
   savedIndex_ = doc_->undoStack()->index();
   emit saved(recoveryFile());
   return true;

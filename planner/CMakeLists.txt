@@ -2,6 +2,7 @@
 add_library(porter_planner
   planner_module.cpp
   roadmap.cpp
+  roadmap_fingerprint.cpp
   budget.cpp
   planner.cpp
   visibility_prm.cpp

@@ -69,12 +69,8 @@ void PathPlanning::setConfigurationFilter(ConfigurationFilter filter, double fil
   space_->setFilterStep(filterStep);
 }
 
-std::string PathPlanning::fingerprint() const {
-  nlohmann::json j = sceneToJson(scene_);
-  j.erase("parameters");  // the planner's seed or frame rate don't change what the roadmap means
-  const std::size_t h = std::hash<std::string>{}(j.dump());
-  return scene_.name + "/" + plannerName_ + "/dofs" + std::to_string(space_->dimension()) + "/" + std::to_string(h) +
-         (space_->hasFilter() ? "/filtered" : "");  // a roadmap learned without the filter may hold refused nodes
+RoadmapFingerprint PathPlanning::fingerprint() const {
+  return roadmapFingerprint(scene_, plannerName_, space_->dimension(), space_->hasFilter());
 }
 
 PlanningProgress PathPlanning::progress() const {

@@ -89,7 +89,7 @@ public:
   std::uint64_t seed() const { return seed_; }
   const std::string& plannerName() const { return plannerName_; }
   /// Fingerprint of the scene and planner that a saved roadmap must match.
-  std::string fingerprint() const;
+  RoadmapFingerprint fingerprint() const;
 
   ReducedSpace& space() { return *space_; }
   /// Installs PathPlanningOptions::configurationFilter and filterStep after construction (a filter that shares

@@ -1,10 +1,10 @@
 #include "planner/roadmap.hpp"
 
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <queue>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/json_reader.hpp"
 
@@ -137,11 +137,20 @@ void Roadmap::removeQueryNodes() {
   }
 }
 
-void Roadmap::save(const std::string& path, const std::string& fingerprint) const {
+namespace {
+constexpr const char* kFormat = "porter-roadmap";
+}  // namespace
+
+void Roadmap::save(const std::string& path, const RoadmapFingerprint& fingerprint) const {
   nlohmann::json j;
-  j["format"] = "porter-roadmap-1";
+  j["format"] = kFormat;
+  j["version"] = kFormatVersion;
+  j["fingerprint"] = {{"scene", fingerprint.scene},
+                      {"scene_fnv1a64", fingerprint.sceneHash},
+                      {"planner", fingerprint.planner},
+                      {"dofs", fingerprint.dofs},
+                      {"filtered", fingerprint.filtered}};
   j["edge_layout"] = "[from, to, cost, directed]";
-  j["fingerprint"] = fingerprint;
   auto& nodes = j["nodes"] = nlohmann::json::array();
   for (const RoadmapNode& n : nodes_) {
     if (n.kind == NodeKind::Query) continue;
@@ -153,28 +162,46 @@ void Roadmap::save(const std::string& path, const std::string& fingerprint) cons
   for (const RoadmapEdge& e : edges_)
     if (!e.removed && nodes_[e.a].kind != NodeKind::Query && nodes_[e.b].kind != NodeKind::Query)
       edges.push_back({e.a, e.b, e.cost, e.directed ? 1 : 0});
-  std::ofstream out(path);
-  if (!out) throw Error(path, "", "cannot write the roadmap file");
-  out << j.dump() << "\n";
+  writeFileAtomically(path, j.dump() + "\n");
 }
 
-Roadmap Roadmap::load(const std::string& path, const std::string& fingerprint) {
+Roadmap Roadmap::load(const std::string& path, const RoadmapFingerprint& fingerprint) {
   const nlohmann::json doc = JsonNode::parseFile(path);
   const JsonNode root(doc, path);
-  if (root["format"].string() != "porter-roadmap-1") root["format"].fail("\"porter-roadmap-1\"");
-  const std::string fp = root["fingerprint"].string();
-  if (fp != fingerprint)
-    throw Error(path, "/fingerprint",
-                "this roadmap was made for '" + fp + "', not for '" + fingerprint + "'; learn a new one");
+  const std::string version = std::to_string(kFormatVersion);
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
+    throw Error(path, "", std::string("not a Porter roadmap file (expected a JSON object with \"format\": \"") +
+                              kFormat + "\")");
+  const std::string format = doc["format"].get<std::string>();
+  if (format == "porter-roadmap-1")
+    throw Error(path, "/format", "a roadmap of format version 1, from an older build; this build reads version " +
+                                     version + ": learn a new one");
+  if (format != kFormat)
+    throw Error(path, "/format", "not a Porter roadmap file (format \"" + format + "\", expected \"" + kFormat + "\")");
+  const int v = root["version"].integer();
+  if (v != kFormatVersion)
+    throw Error(path, "/version", "a roadmap of format version " + std::to_string(v) + "; this build reads version " +
+                                      version + ": learn a new one");
+  const JsonNode fp = root["fingerprint"];
+  RoadmapFingerprint made;
+  made.scene = fp["scene"].string();
+  made.sceneHash = fp["scene_fnv1a64"].string();
+  made.planner = fp["planner"].string();
+  made.dofs = fp["dofs"].integer();
+  made.filtered = fp["filtered"].boolean();
+  const auto differences = fingerprintDifferences(made, fingerprint);
+  if (!differences.empty()) {
+    std::string why = "this roadmap does not fit: ";
+    for (std::size_t i = 0; i < differences.size(); ++i) why += (i ? "; " : "") + differences[i].second;
+    throw Error(path, fp.path() + "/" + differences.front().first, why + "; learn a new one");
+  }
   Roadmap r;
   const JsonNode nodes = root["nodes"];
-  int dim = -1;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string kind = nodes[i]["kind"].string();
     if (kind != "guard" && kind != "connector" && kind != "guide") nodes[i]["kind"].fail("\"guard\", \"connector\" or \"guide\"");
     const VecX q = nodes[i]["q"].vector();
-    if (dim >= 0 && q.size() != dim) nodes[i]["q"].fail(std::to_string(dim) + " numbers");
-    dim = static_cast<int>(q.size());
+    if (q.size() != made.dofs) nodes[i]["q"].fail(std::to_string(made.dofs) + " numbers (the fingerprint's dofs)");
     r.addNode(q, kind == "guard" ? NodeKind::Guard : kind == "guide" ? NodeKind::Guide : NodeKind::Connector);
   }
   const JsonNode edges = root["edges"];

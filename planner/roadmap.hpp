@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/math.hpp"
+#include "planner/roadmap_fingerprint.hpp"
 
 namespace porter::planner {
 
@@ -52,10 +53,13 @@ public:
   /// Drops query nodes and their edges (after a query, to keep the learned roadmap clean).
   void removeQueryNodes();
 
-  /// Save and load. `fingerprint` names what the roadmap was built for (scene, planner, dimension); load refuses
-  /// a file made for another fingerprint with porter::Error.
-  void save(const std::string& path, const std::string& fingerprint) const;
-  static Roadmap load(const std::string& path, const std::string& fingerprint);
+  /// The version of the roadmap file format save() writes and load() reads (README, "Roadmap files").
+  static constexpr int kFormatVersion = 2;
+  /// Writes the roadmap without its query nodes, with the fingerprint of what it was learned for, atomically.
+  void save(const std::string& path, const RoadmapFingerprint& fingerprint) const;
+  /// Reads a roadmap file. Throws porter::Error naming the file and the reason when it is not a roadmap file,
+  /// has another format version, or was learned for another scene, planner or space than `fingerprint`.
+  static Roadmap load(const std::string& path, const RoadmapFingerprint& fingerprint);
 
 private:
   void rebuildComponents() const;

@@ -3,12 +3,12 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <tuple>
 #include <unordered_map>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/kinematics.hpp"
 
@@ -518,11 +518,7 @@ std::vector<std::uint8_t> encodeGlb(const Scene& scene, const Animation& anim, c
 
 void exportGltf(const Scene& scene, const Animation& anim, const std::string& path, const GltfOptions& opt) {
   const std::vector<std::uint8_t> bytes = encodeGlb(scene, anim, opt);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path, "", "cannot open the glTF file for writing");
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw Error(path, "", "cannot write the glTF file");
+  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace porter::animation

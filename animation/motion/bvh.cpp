@@ -1,5 +1,6 @@
 #include "animation/motion/bvh.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
@@ -608,12 +609,7 @@ std::string formatBvh(const Clip& clip, const BvhOptions& opt) {
 }
 
 void writeBvh(const Clip& clip, const std::string& path, const BvhOptions& opt) {
-  const std::string text = formatBvh(clip, opt);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path, "", "cannot open the BVH file for writing");
-  out << text;
-  out.close();
-  if (!out) throw Error(path, "", "cannot write the BVH file");
+  writeFileAtomically(path, formatBvh(clip, opt));
 }
 
 std::vector<Pose> forwardKinematics(const Skeleton& skeleton, const Clip::Frame& frame) {

@@ -12,6 +12,8 @@ add_executable(porter_unit_core
   test_occupancy_grid.cpp
   test_ompl_problem.cpp
   test_urdf.cpp
+  test_atomic_file.cpp
+  test_stable_hash.cpp
 )
 target_link_libraries(porter_unit_core PRIVATE porter_core GTest::gtest_main)
 target_compile_definitions(porter_unit_core PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")

@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/scene_json.hpp"
+#include "core/stable_hash.hpp"
 #include "planner/path.hpp"
 #include "planner/planner.hpp"
 
@@ -145,22 +149,128 @@ TEST(Roadmap, SaveLoadAndRefuseAnotherScene) {
   auto p = makePlanner("visprm", w, 5);
   p->learn();
   const std::string file = (std::filesystem::temp_directory_path() / "porter_roadmap_test.json").string();
-  p->roadmap().save(file, "wallworld/visprm/2");
-  const Roadmap r = Roadmap::load(file, "wallworld/visprm/2");
+  const RoadmapFingerprint wall{"wallworld", "00000000000000aa", "visprm", 2, false};
+  p->roadmap().save(file, wall);
+  const Roadmap r = Roadmap::load(file, wall);
   EXPECT_EQ(r.numNodes(), p->roadmap().numNodes());
   EXPECT_EQ(r.numEdges(), p->roadmap().numEdges());
   EXPECT_EQ(r.count(NodeKind::Guard), p->roadmap().count(NodeKind::Guard));
   try {
-    Roadmap::load(file, "office/visprm/7");
+    Roadmap::load(file, {"office", "00000000000000bb", "visprm", 7, false});
     ADD_FAILURE();
   } catch (const Error& e) {
+    EXPECT_EQ(e.file(), file);
     EXPECT_NE(std::string(e.what()).find("/fingerprint"), std::string::npos);
+    EXPECT_NE(e.detail().find("'wallworld'"), std::string::npos) << e.what();
+    EXPECT_NE(e.detail().find("7"), std::string::npos) << e.what();
   }
   // A reloaded roadmap answers queries.
   WallWorld w2;
   auto q = makePlanner("visprm", w2, 6);
   q->setRoadmap(r);
   EXPECT_TRUE(q->query(kStart, kGoal).success);
+}
+
+namespace {
+
+std::string loadError(const std::string& file, const RoadmapFingerprint& fp) {
+  try {
+    Roadmap::load(file, fp);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), file);
+    return std::string(e.where()) + " | " + e.detail();
+  }
+  ADD_FAILURE() << file << " was accepted";
+  return {};
+}
+
+void writeText(const std::string& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+}  // namespace
+
+TEST(Roadmap, RefusesWhatDiffersWithTheReason) {
+  Roadmap r;
+  r.addNode(Vec2(0.1, 0.5), NodeKind::Guard);
+  r.addNode(Vec2(0.2, 0.5), NodeKind::Connector);
+  r.addEdge(0, 1, 0.1);
+  const std::string file = (std::filesystem::temp_directory_path() / "porter_roadmap_refuse.json").string();
+  const RoadmapFingerprint made{"office", "0123456789abcdef", "visprm", 2, false};
+  r.save(file, made);
+  EXPECT_EQ(Roadmap::load(file, made).numEdges(), 1);
+
+  RoadmapFingerprint changed = made;
+  changed.sceneHash = "fedcba9876543210";
+  std::string m = loadError(file, changed);
+  EXPECT_NE(m.find("/fingerprint/scene |"), std::string::npos) << m;
+  EXPECT_NE(m.find("has changed"), std::string::npos) << m;
+  EXPECT_NE(m.find("0123456789abcdef"), std::string::npos) << m;
+
+  RoadmapFingerprint other = made;
+  other.planner = "rrtconnect";
+  other.filtered = true;
+  m = loadError(file, other);
+  EXPECT_NE(m.find("/fingerprint/planner |"), std::string::npos) << m;
+  EXPECT_NE(m.find("'visprm', not 'rrtconnect'"), std::string::npos) << m;
+  EXPECT_NE(m.find("filter"), std::string::npos) << m;  // every difference is named, not just the first
+
+  RoadmapFingerprint moreDofs = made;
+  moreDofs.dofs = 3;
+  EXPECT_NE(loadError(file, moreDofs).find("/fingerprint/dofs |"), std::string::npos);
+}
+
+TEST(Roadmap, RefusesAnotherVersionAndWhatIsNoRoadmap) {
+  const std::string file = (std::filesystem::temp_directory_path() / "porter_roadmap_version.json").string();
+  const RoadmapFingerprint fp{"office", "0123456789abcdef", "visprm", 2, false};
+  Roadmap r;
+  r.addNode(Vec2(0.1, 0.5), NodeKind::Guard);
+  r.save(file, fp);
+  std::ifstream in(file);
+  nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "porter-roadmap");
+  EXPECT_EQ(j["version"], Roadmap::kFormatVersion);
+  EXPECT_EQ(j["fingerprint"]["scene_fnv1a64"], "0123456789abcdef");
+
+  j["version"] = Roadmap::kFormatVersion + 1;
+  writeText(file, j.dump());
+  std::string m = loadError(file, fp);
+  EXPECT_NE(m.find("/version |"), std::string::npos) << m;
+  EXPECT_NE(m.find("version " + std::to_string(Roadmap::kFormatVersion + 1)), std::string::npos) << m;
+
+  // The first format: a fingerprint string made with std::hash, which no other build can reproduce.
+  writeText(file, R"({"format":"porter-roadmap-1","fingerprint":"office/visprm/dofs2/123","nodes":[],"edges":[]})");
+  m = loadError(file, fp);
+  EXPECT_NE(m.find("/format |"), std::string::npos) << m;
+  EXPECT_NE(m.find("version 1"), std::string::npos) << m;
+
+  // A scene file passed by mistake, a JSON array, a format of another program.
+  writeText(file, R"({"name":"office","environment":[]})");
+  EXPECT_NE(loadError(file, fp).find("not a Porter roadmap file"), std::string::npos);
+  writeText(file, "[1, 2]");
+  EXPECT_NE(loadError(file, fp).find("not a Porter roadmap file"), std::string::npos);
+  writeText(file, R"({"format":"glTF"})");
+  EXPECT_NE(loadError(file, fp).find("not a Porter roadmap file"), std::string::npos);
+
+  // Nodes of another dimension than the fingerprint says.
+  writeText(file, R"({"format":"porter-roadmap","version":2,"fingerprint":{"scene":"office","scene_fnv1a64":)"
+                  R"("0123456789abcdef","planner":"visprm","dofs":2,"filtered":false},"nodes":[{"kind":"guard",)"
+                  R"("q":[1,2,3]}],"edges":[]})");
+  EXPECT_NE(loadError(file, fp).find("/nodes/0/q"), std::string::npos);
+}
+
+TEST(Roadmap, TheSceneHashIsFnv1aOfTheSceneWithoutItsParameters) {
+  Scene office = loadScene(std::string(PORTER_DATA_DIR) + "/scenes/office.json");
+  nlohmann::json j = sceneToJson(office);
+  j.erase("parameters");
+  const std::string hash = sceneHash(office);
+  EXPECT_EQ(hash, stableHashHex(j.dump()));  // the definition the README documents
+  EXPECT_EQ(hash.size(), 16u);
+  office.parameters.seed += 17;  // the seed doesn't change what the roadmap means
+  EXPECT_EQ(sceneHash(office), hash);
+  office.goal.object.position.x() += 0.25;  // the problem does
+  EXPECT_NE(sceneHash(office), hash);
 }
 
 TEST(Roadmap, RemovingAnEdgeForcesAnotherRoute) {

@@ -4,15 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 
-#include <unistd.h>
 
 #include "animation/pipeline.hpp"
 #include "core/character.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "core/scene_check.hpp"
@@ -454,28 +453,6 @@ GeneratedScene generateScene(const std::string& family, std::uint64_t seed) {
               " draws (the last one" + why + ")");
 }
 
-void writeSceneAtomically(const Scene& scene, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path() && !fs::is_directory(target.parent_path()))
-    throw Error(path, "", "the folder " + target.parent_path().string() + " does not exist");
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path, "", "cannot write the scene file (temporary " + tmp + ")");
-    out << sceneToText(scene);
-    out.close();
-    if (!out) {
-      fs::remove(tmp);
-      throw Error(path, "", "writing the scene file failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw Error(path, "", "cannot move the scene file into place: " + ec.message());
-  }
-}
+void writeSceneAtomically(const Scene& scene, const std::string& path) { writeFileAtomically(path, sceneToText(scene)); }
 
 }  // namespace porter::generators
