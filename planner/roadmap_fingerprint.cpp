@@ -22,10 +22,10 @@ std::vector<std::pair<std::string, std::string>> fingerprintDifferences(const Ro
   std::vector<std::pair<std::string, std::string>> d;
   if (file.sceneHash != wanted.sceneHash) {
     if (file.scene != wanted.scene)
-      d.emplace_back("scene", "it was learned for the scene '" + file.scene + "' (hash " + file.sceneHash +
+      d.emplace_back("scene_fnv1a64", "it was learned for the scene '" + file.scene + "' (hash " + file.sceneHash +
                                   "), not for '" + wanted.scene + "' (hash " + wanted.sceneHash + ")");
     else
-      d.emplace_back("scene", "the scene '" + wanted.scene + "' has changed since it was learned (hash " +
+      d.emplace_back("scene_fnv1a64", "the scene '" + wanted.scene + "' has changed since it was learned (hash " +
                                   file.sceneHash + ", now " + wanted.sceneHash + ")");
   }
   if (file.planner != wanted.planner)

@@ -27,7 +27,7 @@ std::string sceneHash(const Scene& scene);
 RoadmapFingerprint roadmapFingerprint(const Scene& scene, const std::string& planner, int dofs, bool filtered);
 
 /// Why a roadmap learned for `file` does not fit `wanted`, one sentence per difference; empty when it fits.
-/// The first entry of each pair is the field ("scene", "planner", "dofs", "filtered"), the second the sentence.
+/// Each pair: the field of the file's fingerprint ("scene_fnv1a64", "planner", "dofs", "filtered"), the sentence.
 std::vector<std::pair<std::string, std::string>> fingerprintDifferences(const RoadmapFingerprint& file,
                                                                         const RoadmapFingerprint& wanted);
 

@@ -421,6 +421,9 @@ private slots:
     QVERIFY(window_->autosave()->saveNow());
     QVERIFY(Autosave::hasRecovery());
     QVERIFY(!window_->autosave()->saveNow());  // nothing new since
+    // Written atomically: the recovery folder holds the two finished files and no temporary.
+    QCOMPARE(QFileInfo(Autosave::recoveryFile()).dir().entryList(QDir::Files, QDir::Name),
+             (QStringList{"origin.txt", "scene.json"}));
     // A crash: the window goes without closeEvent, the recovery file stays.
     window_.reset();
     QVERIFY(Autosave::hasRecovery());

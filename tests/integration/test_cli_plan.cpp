@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli_runner.hpp"
 
@@ -50,6 +52,28 @@ TEST(CliPlan, RoadmapIsSavedReusedAndRefusedForAnotherScene) {
   const CliResult other = runPorter("plan " + columns + " --stage plan --roadmap " + dir + "/rm.json --out " + dir + "/3");
   EXPECT_NE(other.status, 0);
   EXPECT_NE(other.err.find("roadmap"), std::string::npos) << other.err;
+}
+
+TEST(CliPlan, OutputsAreWholeFilesAndWhatIsNoRoadmapIsLeftAlone) {
+  namespace fs = std::filesystem;
+  const std::string dir = freshDir("plan_atomic");
+  const std::string office = std::string(PORTER_DATA_DIR) + "/scenes/office.json";
+  // Written twice over the same files: only the finished files remain, no temporary beside them.
+  for (int run = 0; run < 2; ++run)
+    ASSERT_EQ(runPorter("plan " + office + " --stage plan --seed 2 --roadmap " + dir + "/rm.json --out " + dir).status, 0);
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"path.json", "report.json", "rm.json"}));
+  const auto rm = nlohmann::json::parse(readFile(dir + "/rm.json"));
+  EXPECT_EQ(rm["format"], "porter-roadmap");
+  EXPECT_EQ(rm["fingerprint"]["scene"], "office");
+  // A scene given as the roadmap is refused for what it is, and not overwritten by a learned roadmap.
+  const std::string notRoadmap = dir + "/scene_copy.json";
+  fs::copy_file(office, notRoadmap);
+  const CliResult r = runPorter("plan " + office + " --stage plan --roadmap " + notRoadmap + " --out " + dir + "/x");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("not a Porter roadmap file"), std::string::npos) << r.err;
+  EXPECT_EQ(readFile(notRoadmap), readFile(office));
 }
 
 TEST(CliPlan, BadOptionsAreRefused) {

@@ -204,7 +204,7 @@ TEST(Roadmap, RefusesWhatDiffersWithTheReason) {
   RoadmapFingerprint changed = made;
   changed.sceneHash = "fedcba9876543210";
   std::string m = loadError(file, changed);
-  EXPECT_NE(m.find("/fingerprint/scene |"), std::string::npos) << m;
+  EXPECT_NE(m.find("/fingerprint/scene_fnv1a64 |"), std::string::npos) << m;
   EXPECT_NE(m.find("has changed"), std::string::npos) << m;
   EXPECT_NE(m.find("0123456789abcdef"), std::string::npos) << m;
 
