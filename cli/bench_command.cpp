@@ -1,7 +1,6 @@
 // porter bench [SCENES...] [--runs N] [--planner NAME]... [--json FILE]: the paper's timing tables, measured here.
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 #include "cli/motion_json.hpp"
 #include "cli/options.hpp"
 #include "cli/progress_printer.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "core/scene_json.hpp"
@@ -259,7 +259,7 @@ int runBench(const std::vector<std::string>& args) {
       }
     }
   }
-  std::ofstream(jsonOut) << all.dump(1) << "\n";
+  writeFileAtomically(jsonOut, all.dump(1) + "\n");
   std::cout << "\nvalidity profile, median (min–max):\n";
   for (const std::string& p : profiles) std::cout << "  " << p << "\n";
   std::cout << "\nmotion, median (min–max):\n";
