@@ -176,8 +176,9 @@ TEST(RoadmapLocalPaths, ALoadedRoadmapGetsItsPathsSteered) {
   auto p = makePlanner("visprm", w, 2);
   p->learn();
   const std::string file = (std::filesystem::temp_directory_path() / "porter_local_path_roadmap.json").string();
-  p->roadmap().save(file, "one_wall");
-  const Roadmap loaded = Roadmap::load(file, "one_wall");
+  const RoadmapFingerprint wall{"one_wall", "00000000000000ab", "visprm", 2, false};
+  p->roadmap().save(file, wall);
+  const Roadmap loaded = Roadmap::load(file, wall);
   for (const RoadmapEdge& e : loaded.edges()) EXPECT_FALSE(e.path);
   OneWall w2;
   auto q = makePlanner("visprm", w2, 2);
