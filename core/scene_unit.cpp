@@ -19,7 +19,7 @@ void scalePrimitive(Primitive& p, double f) {
   p.minorRadius *= f;
   p.length *= f;
   for (Vec2& v : p.outline) v *= f;
-  p.scale *= f;  // a mesh's own numbers are in the file's unit too
+  if (p.kind == Primitive::Kind::Mesh) p.scale *= f;  // a mesh's own numbers are in the file's unit too
   scalePose(p.offset, f);
   p.step *= f;
 }

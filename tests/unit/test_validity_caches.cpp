@@ -93,7 +93,7 @@ TEST_P(CachingValidators, AnswerAsTheUncachedOnes) {
       if (p.plain.isValid(q)) free.push_back(q);
     ASSERT_GE(free.size(), 10u) << GetParam();
     int pairs = 0;
-    for (int i = 0; i < 2000 && pairs < 40; ++i) {
+    for (int i = 0; i < 4000 && pairs < 80; ++i) {
       // Short steps towards another valid sample (as the guide proposes), and whole edges (as the roadmap tries).
       const VecX& a = free[rng.uniformInt(0, static_cast<int>(free.size()) - 1)];
       const VecX& c = free[rng.uniformInt(0, static_cast<int>(free.size()) - 1)];
