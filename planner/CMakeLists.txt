@@ -14,6 +14,7 @@ add_library(porter_planner
   path_planning.cpp
   path_failure.cpp
   guide_path.cpp
+  clearance_field.cpp
   steering/local_path.cpp
   steering/bezier_steering.cpp
   steering/reeds_shepp.cpp

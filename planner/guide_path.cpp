@@ -6,6 +6,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "planner/clearance_field.hpp"
 #include "planner/steering/reeds_shepp.hpp"
 
 namespace porter::planner {
@@ -45,6 +46,14 @@ struct Search {
   bool meet;         ///< grow a backward tree to meet near the goal
   int maxExpansions;
   int meetExpansions = magic::kGuideMeetExpansions;
+  /// Geodesic distances to the goal and to the start (the backward tree's target); null: straight lines.
+  const ClearanceField* toGoal = nullptr;
+  const ClearanceField* toStart = nullptr;
+  /// Without walkers, turn about the first robot's base (its own arc) instead of about the object.
+  bool robotPivot = false;
+  /// Added to the cost of a step that lifts or lowers (metres): heights are then tried where the floor plan
+  /// leaves no way, not everywhere along it.
+  double liftCost = 0;
 };
 
 GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
@@ -84,11 +93,22 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   int lead = -1;
   for (int c = 0; c < sys.numCharacters() && lead < 0; ++c)
     if (sys.isMannequin(c)) lead = c;
+  // The carrier whose base the turns pivot on: the lead walker, or a robot (a Reeds–Shepp base drives an arc
+  // but can't be dragged sideways, as a turn about the object would drag a robot ahead of it or behind it).
+  int pivotOn = lead;
+  for (int c = 0; c < sys.numCharacters() && pivotOn < 0 && how.robotPivot; ++c) pivotOn = c;
   // Cost-to-go from q to `to`: the object's distance, or the lead walker's Reeds–Shepp distance at the radius of
   // a gentle turn, whichever is longer (the walker can't turn on the spot, and a group on two axles turns wide).
   const double leadRadius = magic::kGuideStep / magic::kGuideTurn;
-  auto heuristic = [&](const VecX& q, const VecX& to) {
-    const double h = (q.head<3>() - to.head<3>()).norm() + 0.3 * std::abs(wrapAngle(sys.yaw(q) - sys.yaw(to)));
+  auto heuristic = [&](const VecX& q, const VecX& to, bool backward) {
+    const ClearanceField* field = backward ? how.toStart : how.toGoal;
+    double h = (q.head<3>() - to.head<3>()).norm();
+    if (field) {
+      const double geodesic = field->distance(q.head<2>());
+      h = geodesic == ClearanceField::kUnreachable ? h + magic::kGuideUnreachablePenalty
+                                                   : std::hypot(geodesic, q[2] - to[2]);
+    }
+    h += 0.3 * std::abs(wrapAngle(sys.yaw(q) - sys.yaw(to)));
     if (lead < 0 || !how.leadBound) return h;
     const Vec3 a = sys.base(q, lead), b = sys.base(to, lead);
     return std::max(h, reedsSheppDistance({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, leadRadius));
@@ -107,8 +127,8 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   auto objectStep = [&](const VecX& q, double dpsi, int dir) {
     const double yaw = sys.yaw(q);
     Vec2 pivot, forward;
-    if (lead >= 0) {
-      const Vec3 b = sys.base(q, lead);
+    if (pivotOn >= 0) {
+      const Vec3 b = sys.base(q, pivotOn);
       pivot = b.head<2>();
       forward = Vec2(std::cos(b.z()), std::sin(b.z()));
     } else {
@@ -135,11 +155,11 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   auto candidates = [&](const VecX& q, const Vec3& o, double z) {
     const std::vector<Vec3> now = relativePlacement(sys, q);
     std::vector<VecX> out{placed(o.x(), o.y(), z, o.z(), now)};
-    if (sys.numCharacters() < 2 && lead >= 0) return out;
+    if (sys.numCharacters() < 2 && pivotOn >= 0) return out;
     std::vector<Vec3> tracking = now;
     const Pose next = sys.objectPose(out.front());
     for (int c = 0; c < sys.numCharacters(); ++c) {
-      if (c == lead) continue;
+      if (c == pivotOn) continue;
       const Vec3 b0 = sys.base(q, c);
       const Vec3 w = next * Vec3(now[c].x(), now[c].y(), 0);
       const Vec2 chord = w.head<2>() - b0.head<2>();
@@ -197,7 +217,7 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
     tr.nodes.push_back({tr.root, -1, 0.0, 1});
     tr.best[keyOf(tr.root)] = 0;
     tr.columns[column(keyOf(tr.root))].push_back(0);
-    tr.open.push({how.greed * heuristic(tr.root, tr.target), 0});
+    tr.open.push({how.greed * heuristic(tr.root, tr.target, tr.backward), 0});
   }
   GuidePath out;
   out.closestToGoal = (start.head<3>() - goal.head<3>()).norm();
@@ -267,6 +287,12 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   int nearGoal = -1, nearGoalAt = 0;
   std::vector<double> turns{-magic::kGuideTurn, 0, magic::kGuideTurn};
   if (how.gentle > 1) turns.insert(turns.end(), {-magic::kGuideTurn / how.gentle, magic::kGuideTurn / how.gentle});
+  // A robot the group turns about may turn as sharply as its own radius allows (whole heading cells): a group
+  // of robots turns a corner a walker's wide arc can't.
+  if (pivotOn >= 0 && !sys.isMannequin(pivotOn)) {
+    const double sharp = std::floor(magic::kGuideStep / sys.turningRadius(pivotOn) / headingBin) * headingBin;
+    if (sharp > magic::kGuideTurn + 1e-9) turns.insert(turns.end(), {-sharp, sharp});
+  }
   while (out.expansions < how.maxExpansions) {
     // The forward tree alone until it comes near the goal (a new node there tries a local path to the goal
     // itself). When that fails, the backward tree grows from the goal to meet it, the forward tree going on now
@@ -309,7 +335,8 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
           if (dz != 0 && !canLift[dz > 0]) continue;
           const Vec3 o = objectStep(q, dpsi, dir);
           const double z = q[2] + dz * magic::kGuideLift;
-          const double gn = g + (Vec3(o.x(), o.y(), z) - q.head<3>()).norm() + 0.3 * std::abs(dpsi);
+          const double gn = g + (Vec3(o.x(), o.y(), z) - q.head<3>()).norm() + 0.3 * std::abs(dpsi) +
+                            (dz != 0 ? how.liftCost : 0.0);
           for (const VecX& qn : candidates(q, o, z)) {
             const Key n = keyOf(qn);
             if (n == k) break;
@@ -324,7 +351,7 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
             const int ni = static_cast<int>(tr.nodes.size()) - 1;
             tr.columns[column(n)].push_back(ni);
             if (meet(t, ni, n)) return out;
-            tr.open.push({gn + how.greed * heuristic(qn, tr.target), ni});
+            tr.open.push({gn + how.greed * heuristic(qn, tr.target, tr.backward), ni});
             break;
           }
         }
@@ -356,11 +383,34 @@ GuidePath findGuidePath(ReducedSpace& space, const StopFn& stop, int scale) {
   if ((weighted.found && weighted.configurations.back() == goal) || weighted.stopped) return weighted;
   GuidePath coarse = search(space, {1, 1.0, false, false, scale * magic::kGuideCoarseExpansions}, stop);
   if (done(coarse, weighted) || coarse.found) return coarse;
-  GuidePath fine = search(space,
-                          {magic::kGuideGentle, magic::kGuideGreed, true, true, scale * magic::kGuideMaxExpansions,
-                           scale * magic::kGuideMeetExpansions},
-                          stop);
-  if (done(fine, coarse) || fine.found || !weighted.found) return fine;
+  // The fine search as it was, on a budget of its own: where it finds a way within it, that is the guide.
+  Search plain{magic::kGuideGentle, magic::kGuideGreed, true, true, magic::kGuidePlainExpansions,
+               scale * magic::kGuideMeetExpansions};
+  GuidePath fine = search(space, plain, stop);
+  if (done(fine, coarse) || fine.found) return fine;
+  // Then the fine search that knows the way round walls (geodesic distances over the floor), with turns about a
+  // robot's base for groups with no walker, and the whole budget.
+  const ReducedSystem& sys = space.system();
+  const VecX start = toReducedVector(sys.scene(), sys.scene().start);
+  ClearanceOptions field;
+  field.lo = Vec2(sys.lower()[0], sys.lower()[1]);
+  field.hi = Vec2(sys.upper()[0], sys.upper()[1]);
+  field.zLow = magic::kGuideColumnLow;
+  field.zHigh = std::max({start[2], goal[2], field.zLow + 0.1});
+  field.halfWidth = magic::kGuideColumnHalfWidth;
+  field.cell = magic::kGuideFieldCell;
+  const ClearanceField toGoal(space.world(), field, goal.head<2>());
+  const ClearanceField toStart(space.world(), field, start.head<2>());
+  Search aware = plain;
+  aware.maxExpansions = scale * magic::kGuideMaxExpansions;
+  aware.toGoal = &toGoal;
+  aware.toStart = &toStart;
+  aware.robotPivot = true;
+  aware.liftCost = magic::kGuideLiftCost;
+  GuidePath geodesic = search(space, aware, stop);
+  if (done(geodesic, fine) || geodesic.found) return geodesic;
+  if (!weighted.found) return geodesic;
+  fine = std::move(geodesic);
   weighted.expansions = fine.expansions;
   weighted.closestToGoal = fine.closestToGoal;
   return weighted;

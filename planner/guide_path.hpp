@@ -25,6 +25,17 @@ constexpr double kGuideLift = 0.1;          ///< height change of a lifting step
 constexpr double kGuideLazyStep = 0.1;
 constexpr int kGuideMaxExpansions = 40000;  ///< lattice states expanded before the guide gives up
 constexpr int kGuideCoarseExpansions = 1000;  ///< the same for each coarse search tried first
+/// The same for the fine search with straight-line distances, before the one with geodesic distances runs.
+constexpr int kGuidePlainExpansions = 8000;
+/// The geodesic distances' grid: cell edge (m), and the column tested in each cell: half-width (m), and the
+/// lowest height (m) of its band, which reaches up to the object's carrying height.
+constexpr double kGuideFieldCell = 0.15;
+constexpr double kGuideColumnHalfWidth = 0.2;
+constexpr double kGuideColumnLow = 0.3;
+/// Added to the straight-line distance of a place the geodesic distances don't reach (metres).
+constexpr double kGuideUnreachablePenalty = 3.0;
+/// Extra cost of a lifting step in the geodesic search (metres; a plain step is kGuideStep).
+constexpr double kGuideLiftCost = 0.3;
 /// Weight of the heuristic in the first coarse search. Weighted, it goes straight through a doorway the plain
 /// one floods the room before (office: 412 expansions against over 1000), but it can run into a dead end (its
 /// cells are first reached by worse placements); then the plain one (weight 1) runs.

@@ -26,6 +26,7 @@ add_executable(porter_unit_planner
   test_bezier_steering.cpp
   test_steering_memo.cpp
   test_straight_line.cpp
+  test_clearance_field.cpp
 )
 target_link_libraries(porter_unit_planner PRIVATE porter_planner GTest::gtest_main)
 target_compile_definitions(porter_unit_planner PRIVATE PORTER_SHARED_DIR="${PORTER_SHARED_DIR}" PORTER_DATA_DIR="${PORTER_DATA_DIR}")
