@@ -54,6 +54,8 @@ struct Search {
   /// Added to the cost of a step that lifts or lowers (metres): heights are then tried where the floor plan
   /// leaves no way, not everywhere along it.
   double liftCost = 0;
+  /// Finer turns for carriers far from the pivot.
+  bool wideTurns = false;
 };
 
 GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
@@ -74,7 +76,9 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
     if (anyWalker) walkDir = std::atan2(h.y(), h.x());
   }
   const double headingBin = magic::kGuideTurn / how.gentle;
-  const int nh = static_cast<int>(std::lround(2 * kPi / headingBin));
+  // Headings are keyed at the finest turn's resolution (finer for wide turns, below).
+  double keyBin = headingBin;
+  int nh = static_cast<int>(std::lround(2 * kPi / headingBin));
   const double z0 = start[2];
   // The group with its object at (x, y, z, yaw) and every base at r[c] in the object's frame.
   auto placed = [&](double x, double y, double z, double yaw, const std::vector<Vec3>& r) {
@@ -120,7 +124,7 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
   auto keyOf = [&](const VecX& q) {
     return Key{static_cast<int>(std::lround((q[0] - start[0]) / magic::kGuideStep)),
                static_cast<int>(std::lround((q[1] - start[1]) / magic::kGuideStep)),
-               ((static_cast<int>(std::lround(wrapAngle(sys.yaw(q) - startYaw) / headingBin)) % nh) + nh) % nh,
+               ((static_cast<int>(std::lround(wrapAngle(sys.yaw(q) - startYaw) / keyBin)) % nh) + nh) % nh,
                static_cast<int>(std::lround((q[2] - z0) / magic::kGuideLift))};
   };
   // The object's pose after a step (x, y, yaw), turning by dpsi about the pivot.
@@ -208,6 +212,29 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
     std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> open;
   };
   auto column = [](const Key& k) { return Key{k.ix, k.iy, 0, 0}; };
+  double fineTurn = 0;
+  // A carrier far ahead of or behind the pivot is swung sideways by L * dpsi while it moves a step on: its
+  // heading, following that arc, turns by twice the chord's angle, which must stay within its tolerance. Where
+  // even a gentle turn swings it too far (its heading would turn by more than 0.8 of its tolerance), a finer one
+  // is added, and headings are keyed at its resolution: else its steps fall in the straight step's cell and are
+  // dropped.
+  if (how.wideTurns && pivotOn >= 0) {
+    const Vec3 p = sys.base(start, pivotOn);
+    double finest = magic::kGuideTurn / how.gentle;
+    for (int c = 0; c < sys.numCharacters(); ++c) {
+      if (c == pivotOn) continue;
+      const Vec3 b = sys.base(start, c);
+      const double along = std::abs(std::cos(p.z()) * (b.x() - p.x()) + std::sin(p.z()) * (b.y() - p.y()));
+      const double tolerance = 0.9 * space.cooperative().headingTolerance(c);
+      const double fits = magic::kGuideStep * std::tan(0.4 * tolerance) / std::max(along, 1e-6);
+      while (finest > fits && finest > headingBin / 16) finest /= 2;
+    }
+    if (finest < magic::kGuideTurn / how.gentle - 1e-9) {
+      fineTurn = finest;
+      keyBin = finest;
+      nh = static_cast<int>(std::lround(2 * kPi / keyBin));
+    }
+  }
   Tree trees[2];
   for (int t = 0; t < 2; ++t) {
     Tree& tr = trees[t];
@@ -293,6 +320,7 @@ GuidePath search(ReducedSpace& space, const Search& how, const StopFn& stop) {
     const double sharp = std::floor(magic::kGuideStep / sys.turningRadius(pivotOn) / headingBin) * headingBin;
     if (sharp > magic::kGuideTurn + 1e-9) turns.insert(turns.end(), {-sharp, sharp});
   }
+  if (fineTurn > 0) turns.insert(turns.end(), {-fineTurn, fineTurn});
   while (out.expansions < how.maxExpansions) {
     // The forward tree alone until it comes near the goal (a new node there tries a local path to the goal
     // itself). When that fails, the backward tree grows from the goal to meet it, the forward tree going on now
@@ -407,6 +435,7 @@ GuidePath findGuidePath(ReducedSpace& space, const StopFn& stop, int scale) {
   aware.toStart = &toStart;
   aware.robotPivot = true;
   aware.liftCost = magic::kGuideLiftCost;
+  aware.wideTurns = true;
   GuidePath geodesic = search(space, aware, stop);
   if (done(geodesic, fine) || geodesic.found) return geodesic;
   if (!weighted.found) return geodesic;
