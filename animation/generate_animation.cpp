@@ -165,7 +165,8 @@ Animation generateAnimation(const planner::ReducedSystem& sys, const planner::Tr
         if (human) opt.previousSwivel = r.swivel;
       } else {
         ++report.ikFailures;
-        }
+        if (report.firstIkFailureFrame < 0 || k < report.firstIkFailureFrame) report.firstIkFailureFrame = k;
+      }
       forwardKinematics(ch.model, d, q, toHand);  // the closure needs the hand only
       const Pose reached = framePose(ch.model, d, arm->effector);
       report.closureErrorMax = std::max(report.closureErrorMax, (reached.translation() - target.translation()).norm());

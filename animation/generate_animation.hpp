@@ -35,6 +35,7 @@ struct GenerateReport {
   double closureErrorMax = 0;        ///< metres: largest distance from a hand/gripper frame to its grasp frame
   double closureAngleMax = 0;        ///< radians: the same for orientation
   int ikFailures = 0;                ///< frames × grasps where IK found no pose (the arm keeps its last one)
+  int firstIkFailureFrame = -1;      ///< the earliest such frame (-1: none)
   double footSlidingPerStep = 0;     ///< metres, mean over mannequins
   double outsideHullFraction = 0;    ///< of frames whose (v, ω) fell outside the motion library's hull
   bool cancelled = false;            ///< stop() said so before the end: the animation returned is incomplete

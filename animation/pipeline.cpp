@@ -130,6 +130,14 @@ bool Pipeline::tune(const planner::StopFn& stop) {
   // only a failure needs the whole animation checked again (for the report and the studio's timeline).
   after_ = tuning_.success ? ResidualReport{} : findResidualCollisions(*world_, animation_);
   times_.residual = since(t0);
+  // Open grasps are no animation to hand over: like a tuning failure, Algorithm 3 changes the path there.
+  if (generate_.ikFailures > 0 && after_.collidingFrames == 0) {
+    tuning_.failedFrame = generate_.firstIkFailureFrame;
+    Failure f = failureAt(Stage::Tune, FailureKind::GraspsOpen);
+    f.frame = generate_.firstIkFailureFrame;
+    f.ikFailures = generate_.ikFailures;
+    return fail(std::move(f));
+  }
   if (after_.collidingFrames > 0) {
     if (tuning_.failedFrame < 0 && !after_.collisions.empty()) tuning_.failedFrame = after_.collisions.front().frame;
     Failure f =

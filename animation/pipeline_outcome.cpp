@@ -20,6 +20,9 @@ std::string describe(const Failure& f) {
     case FailureKind::Stopped: return planner::describe(f.path);
     case FailureKind::TuningFailed: return f.tuning;
     case FailureKind::StillColliding: return std::to_string(f.collidingFrames) + " frames still collide after tuning";
+    case FailureKind::GraspsOpen:
+      return "the arms could not close every grasp (" + std::to_string(f.ikFailures) +
+             " frames x grasps from frame " + std::to_string(f.frame) + "; the path must change)";
     case FailureKind::ReplanningExhausted:
     case FailureKind::NoEdgeToRemove: {
       Failure why = f;
@@ -67,6 +70,7 @@ const char* name(FailureKind kind) {
     case FailureKind::TimedOut: return "timed_out";
     case FailureKind::TuningFailed: return "tuning_failed";
     case FailureKind::StillColliding: return "still_colliding";
+    case FailureKind::GraspsOpen: return "grasps_open";
     case FailureKind::ReplanningExhausted: return "replanning_exhausted";
     case FailureKind::NoEdgeToRemove: return "no_edge_to_remove";
   }

@@ -23,6 +23,8 @@ enum class FailureKind {
   TimedOut,             ///< stage I's time limit ran out before start and goal were connected (path)
   TuningFailed,         ///< TUNING could not clear a block (block, frame, tuning)
   StillColliding,       ///< frames still collide after TUNING (collidingFrames)
+  GraspsOpen,           ///< GENERATEANIMATION's arms could not close every grasp (frame, ikFailures): the path
+                        ///< must change, as for a tuning failure
   ReplanningExhausted,  ///< run(): tuning failed (cause) and the replanning attempts were spent (retries)
   NoEdgeToRemove,       ///< run(): tuning failed (cause) and no roadmap edge was under the failed frame
 };
@@ -37,6 +39,7 @@ struct Failure {
   CollisionBlock block{-1, Chain::Locomotion, -1, -1};
   int frame = -1;
   int collidingFrames = 0;
+  int ikFailures = 0;  ///< GraspsOpen: frames x grasps the IK could not close
   std::string tuning;
   FailureKind cause = FailureKind::None;  ///< ReplanningExhausted, NoEdgeToRemove: TuningFailed or StillColliding
   int retries = 0;                        ///< ReplanningExhausted: the replanning attempts made

@@ -22,6 +22,10 @@ nlohmann::json toJson(const Scene& scene, const animation::Failure& f) {
     j["frame"] = f.frame;
     j["colliding_frames"] = f.collidingFrames;
   }
+  if (k == FailureKind::GraspsOpen) {
+    j["frame"] = f.frame;
+    j["ik_failures"] = f.ikFailures;
+  }
   if (f.cause != FailureKind::None) j["cause"] = animation::name(f.cause);
   if (f.kind == FailureKind::ReplanningExhausted) j["retries"] = f.retries;
   return j;

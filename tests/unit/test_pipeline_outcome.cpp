@@ -47,12 +47,28 @@ TEST(PipelineOutcome, PathFailuresKeepThePlannersWords) {
   EXPECT_EQ(describe(Failure{}), "");
 }
 
+TEST(PipelineOutcome, OpenGraspsSayWhereAndAreReplannedOn) {
+  Failure f;
+  f.stage = Stage::Tune;
+  f.kind = FailureKind::GraspsOpen;
+  f.frame = 120;
+  f.ikFailures = 9;
+  EXPECT_EQ(describe(f), "the arms could not close every grasp (9 frames x grasps from frame 120; the path must change)");
+  Failure exhausted = f;
+  exhausted.stage = Stage::Run;
+  exhausted.kind = FailureKind::ReplanningExhausted;
+  exhausted.cause = FailureKind::GraspsOpen;
+  exhausted.retries = 5;
+  EXPECT_EQ(describe(exhausted), "tuning failed after 5 replanning attempts: " + describe(f));
+  EXPECT_STREQ(name(FailureKind::GraspsOpen), "grasps_open");
+}
+
 TEST(PipelineOutcome, NamesAreDistinct) {
   std::set<std::string> kinds;
   for (FailureKind k : {FailureKind::None, FailureKind::Cancelled, FailureKind::OutOfOrder, FailureKind::StartInvalid,
                         FailureKind::GoalInvalid, FailureKind::NotConnected, FailureKind::Stopped,
-                        FailureKind::TuningFailed, FailureKind::StillColliding, FailureKind::ReplanningExhausted,
-                        FailureKind::NoEdgeToRemove})
+                        FailureKind::TimedOut, FailureKind::TuningFailed, FailureKind::StillColliding,
+                        FailureKind::GraspsOpen, FailureKind::ReplanningExhausted, FailureKind::NoEdgeToRemove})
     EXPECT_TRUE(kinds.insert(name(k)).second) << name(k);
   std::set<std::string> stages;
   for (Stage s : {Stage::Learn, Stage::Plan, Stage::Resample, Stage::Animate, Stage::Tune, Stage::Run})
