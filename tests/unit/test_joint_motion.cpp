@@ -51,7 +51,7 @@ TEST(JointMotion, ASteadyTurnHasItsRateAndNoAcceleration) {
   EXPECT_EQ(m[size_t(DofGroup::Grasp)].maxSpeed, 0.0);
   // A spherical joint's speed is its rotation's, whichever Euler axis turns.
   for (int i = 0; i < 3; ++i) {
-    const ChainPeak& trunk = measureJointMotion(model, ramp("lumbar", i, 0.004), 30)[size_t(DofGroup::Adaptability)];
+    const ChainPeak trunk = measureJointMotion(model, ramp("lumbar", i, 0.004), 30)[size_t(DofGroup::Adaptability)];
     EXPECT_NEAR(trunk.maxSpeed, 0.12, 1e-3) << "axis " << i;
     EXPECT_EQ(model.joint(trunk.speedJoint).name, "lumbar");
   }

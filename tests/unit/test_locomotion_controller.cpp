@@ -169,10 +169,16 @@ TEST(LocomotionController, ContactsFollowTheClipsStances) {
   // Mid stance (phase 0.3 of the left foot, 0.8 of the right) in contact, mid swing not.
   for (size_t k = 0; k < r.contact.size(); ++k) {
     const double p = r.phase[k] - std::floor(r.phase[k]);
-    if (std::abs(p - 0.3) < 0.05) EXPECT_TRUE(r.contact[k][0] && !r.contact[k][1]) << k;
-    if (std::abs(p - 0.8) < 0.05) EXPECT_TRUE(!r.contact[k][0] && r.contact[k][1]) << k;
+    if (std::abs(p - 0.3) < 0.05) {
+      EXPECT_TRUE(r.contact[k][0] && !r.contact[k][1]) << k;
+    }
+    if (std::abs(p - 0.8) < 0.05) {
+      EXPECT_TRUE(!r.contact[k][0] && r.contact[k][1]) << k;
+    }
   }
-  for (const auto& c : controller().animate(arc(0, 0, 2)).contact) EXPECT_TRUE(c[0] && c[1]);
+  for (const auto& c : controller().animate(arc(0, 0, 2)).contact) {
+    EXPECT_TRUE(c[0] && c[1]);
+  }
 }
 
 TEST(LocomotionController, FeetNeverSinkBelowTheirRestHeight) {
