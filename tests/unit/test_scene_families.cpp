@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include <unistd.h>
@@ -84,6 +85,24 @@ TEST_P(SceneFamily, SameSeedSameBytesAndAValidFeasibleScene) {
     EXPECT_NEAR(size.x(), a.groupLength, 1e-6);
     EXPECT_NEAR(size.y(), a.groupWidth, 1e-6);
   }
+}
+
+TEST(SceneFamilies, AWrittenRoomNamesItsMeshesRelativeToItself) {
+  if (!generators::houseMeshesPresent()) GTEST_SKIP() << "no AWS small-house meshes";
+  const fs::path dir = fs::temp_directory_path() / "porter_room_relative" / "deeper";
+  fs::create_directories(dir);
+  const std::string file = (dir / "room.json").string();
+  generators::writeSceneAtomically(generators::generateScene("room", 3).scene, file);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
+  int meshes = 0;
+  for (const auto& item : j["environment"])
+    for (const auto& shape : item["shapes"])
+      if (shape["type"] == "mesh") {
+        ++meshes;
+        EXPECT_FALSE(fs::path(shape["file"].get<std::string>()).is_absolute()) << shape["file"];
+      }
+  EXPECT_GT(meshes, 0);
+  EXPECT_NO_THROW(loadScene(file));  // they resolve from where the file is
 }
 
 TEST_P(SceneFamily, SeedsGiveDifferentScenes) {

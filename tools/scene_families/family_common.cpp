@@ -453,6 +453,18 @@ GeneratedScene generateScene(const std::string& family, std::uint64_t seed) {
               " draws (the last one" + why + ")");
 }
 
-void writeSceneAtomically(const Scene& scene, const std::string& path) { writeFileAtomically(path, sceneToText(scene)); }
+void writeSceneAtomically(const Scene& scene, const std::string& path) {
+  // Mesh files relative to the written scene, so that the file and the meshes move together (a clone elsewhere).
+  Scene relative = scene;
+  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+  for (EnvironmentItem& it : relative.environment)
+    for (Primitive& p : it.shapes) {
+      if (p.kind != Primitive::Kind::Mesh || !std::filesystem::path(p.file).is_absolute()) continue;
+      std::error_code ec;
+      const std::filesystem::path r = std::filesystem::relative(p.file, dir, ec);
+      if (!ec && !r.empty()) p.file = r.string();
+    }
+  writeFileAtomically(path, sceneToText(relative));
+}
 
 }  // namespace porter::generators
