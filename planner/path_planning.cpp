@@ -93,6 +93,13 @@ StopFn PathPlanning::guarded(const StopFn& stop) {
   };
 }
 
+StopFn PathPlanning::guideStop(const StopFn& stop) const {
+  if (budget_.limit() <= 0) return stop;
+  // The guide may take half of what is left: the roadmap (and a planner seeded with the guide) needs the rest.
+  const double until = budget_.elapsed() + magic::kGuideBudgetShare * (budget_.limit() - budget_.elapsed());
+  return [this, stop, until] { return stop() || budget_.elapsed() >= until; };
+}
+
 void PathPlanning::learn(const StopFn& userStop, const std::function<void(double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   budget_.restart();
@@ -106,7 +113,7 @@ void PathPlanning::learn(const StopFn& userStop, const std::function<void(double
     // The lattice guide first: it tells the sampler where the narrow passages are.
     const auto g0 = std::chrono::steady_clock::now();
     phase_ = "guide";
-    guide_ = findGuidePath(*space_, stop);
+    guide_ = findGuidePath(*space_, guideStop(stop));
     times_.guide = secondsSince(g0);
     times_.guideExpansions = guide_.expansions;
     if (guide_.found) {
@@ -239,7 +246,7 @@ void PathPlanning::growRound(const VecX& goal, const StopFn& stop) {
   if (!guide_.found || guide_.configurations.back() != goal) {
     phase_ = "guide";
     const auto g0 = std::chrono::steady_clock::now();
-    GuidePath g = findGuidePath(*space_, stop, static_cast<int>(factor));
+    GuidePath g = findGuidePath(*space_, guideStop(stop), static_cast<int>(factor));
     times_.guide += secondsSince(g0);
     times_.guideExpansions += g.expansions;
     const double closest = guide_.expansions > 0 ? std::min(guide_.closestToGoal, g.closestToGoal) : g.closestToGoal;
@@ -314,7 +321,8 @@ std::string PathPlanning::describeFailure(const std::string& queryReason, const 
 bool PathPlanning::reguide(const StopFn& stop) {
   changedSinceGuide_ = false;
   const auto g0 = std::chrono::steady_clock::now();
-  GuidePath g = findGuidePath(*space_, stop);  // the space's filter keeps away from every marked place (avoid())
+  // The space's filter keeps away from every marked place (avoid()).
+  GuidePath g = findGuidePath(*space_, guideStop(stop));
   times_.guide += secondsSince(g0);
   times_.guideExpansions += g.expansions;
   if (!g.found) return false;

@@ -22,6 +22,8 @@ constexpr double kAvoidKeepClear = 1.0;
 /// Anytime planning: each round after the first multiplies the roadmap's caps (nodes, query steps, failures)
 /// and the guide's lattice expansions by this.
 constexpr int kAnytimeGrowth = 2;
+/// Share of the time left that a guide search may take (the roadmap learns and queries in the rest).
+constexpr double kGuideBudgetShare = 0.5;
 /// Anytime rounds at most (the time limit normally ends them first).
 constexpr int kAnytimeMaxRounds = 12;
 }  // namespace magic
@@ -128,6 +130,8 @@ private:
   std::string phase_;
   bool budgetFresh_ = false;  // learn() started the clock; the first query goes on with it
   StopFn guarded(const StopFn& stop);
+  /// stop, or half of the time left has passed (a guide search's share of the budget).
+  StopFn guideStop(const StopFn& stop) const;
   bool reguide(const StopFn& stop);
   /// Anytime: another round of learning with larger caps (and a larger guide when it missed the goal).
   void growRound(const VecX& goal, const StopFn& stop);
