@@ -32,7 +32,9 @@ TEST(CliPlugins, ListsThePluginsAndWhatTheyRegistered) {
     EXPECT_TRUE(p["loaded"].get<bool>()) << p.dump();
     if (p["name"] == "urdf_character") urdf = p["character_loaders"] == nlohmann::json::array({".urdf"});
 #if PORTER_HAVE_OMPL
-    if (p["name"] == "ompl_planners") EXPECT_EQ(p["planners"].size(), 7u);
+    if (p["name"] == "ompl_planners") {
+      EXPECT_EQ(p["planners"].size(), 7u);
+    }
 #endif
   }
   EXPECT_TRUE(urdf) << r.out;
