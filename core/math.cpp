@@ -51,6 +51,16 @@ Pose planarPose(double x, double y, double theta, double z) {
   return p;
 }
 
+Pose frameFromXZ(const Vec3& origin, const Vec3& x, const Vec3& z) {
+  Pose p = Pose::Identity();
+  const Vec3 zn = z.normalized(), xn = (x - x.dot(zn) * zn).normalized();
+  p.linear().col(0) = xn;
+  p.linear().col(1) = zn.cross(xn);
+  p.linear().col(2) = zn;
+  p.translation() = origin;
+  return p;
+}
+
 Mat3 expSO3(const Vec3& w) {
   const double a = w.norm();
   if (a < 1e-12) {

@@ -28,6 +28,9 @@ Vec3 matrixToRpy(const Mat3& R);
 Pose makePose(const Vec3& t, double roll = 0, double pitch = 0, double yaw = 0);
 /// Planar pose (x, y, theta) lifted to 3D at height z.
 Pose planarPose(double x, double y, double theta, double z = 0);
+/// Pose at origin whose columns are x, z × x, z: z normalised, x made orthogonal to it (a grasp frame from its
+/// finger axis and the held surface's outward normal).
+Pose frameFromXZ(const Vec3& origin, const Vec3& x, const Vec3& z);
 
 /// Rotation exponential map: axis-angle vector to matrix.
 Mat3 expSO3(const Vec3& w);

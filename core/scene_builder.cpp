@@ -57,17 +57,6 @@ void put(Shapes& out, const Shapes& in, const Pose& at) {
   }
 }
 
-/// Rotation whose columns are x, z × x, z (a grasp frame from its finger axis and its outward normal).
-Pose frameXZ(const Vec3& origin, const Vec3& x, const Vec3& z) {
-  Pose p = Pose::Identity();
-  const Vec3 zn = z.normalized(), xn = (x - x.dot(zn) * zn).normalized();
-  p.linear().col(0) = xn;
-  p.linear().col(1) = zn.cross(xn);
-  p.linear().col(2) = zn;
-  p.translation() = origin;
-  return p;
-}
-
 /// Adds named environment items to a scene.
 class Builder {
 public:
@@ -676,14 +665,14 @@ void addCarriers(Scene& s, const std::vector<Carrier>& cs) {
 /// Hand under a surface, palm up (pressing along +Z), fingers along the carrier's facing `heading` (object
 /// frame, radians).
 Grasp handUnder(const std::string& who, const std::string& arm, const Vec3& at, double heading) {
-  return {who, arm, frameXZ(at, Vec3(std::cos(heading), std::sin(heading), 0), -Vec3::UnitZ())};
+  return {who, arm, frameFromXZ(at, Vec3(std::cos(heading), std::sin(heading), 0), -Vec3::UnitZ())};
 }
 /// Hand on a side face of outward normal n (horizontal), fingers along the carrier's facing.
 Grasp handSide(const std::string& who, const std::string& arm, const Vec3& at, const Vec3& n, double heading) {
-  return {who, arm, frameXZ(at, Vec3(std::cos(heading), std::sin(heading), 0), n)};
+  return {who, arm, frameFromXZ(at, Vec3(std::cos(heading), std::sin(heading), 0), n)};
 }
 /// Gripper closing on a face of outward normal n, approaching along −n, fingers' x up.
-Grasp gripper(const std::string& who, const Vec3& at, const Vec3& n) { return {who, "arm", frameXZ(at, Vec3::UnitZ(), n)}; }
+Grasp gripper(const std::string& who, const Vec3& at, const Vec3& n) { return {who, "arm", frameFromXZ(at, Vec3::UnitZ(), n)}; }
 
 PlanningParameters defaults(std::uint64_t seed, double vMax, double aMax) {
   PlanningParameters p;

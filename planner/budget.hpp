@@ -40,10 +40,6 @@ public:
   /// True when the caller asked to stop.
   bool cancelled() const { return user_ && user_(); }
   bool stop() const { return cancelled() || expired(); }
-  /// The budget as a stop function (kept by reference: the budget must outlive it).
-  StopFn asStop() const {
-    return [this] { return stop(); };
-  }
 
 private:
   double limit_;
@@ -57,13 +53,11 @@ public:
   ProgressThrottle(ProgressObserver observer, double interval);
   /// Asks `fill` for the progress and shows it when the interval has passed since the last time (or `force`).
   void poll(const std::function<PlanningProgress()>& fill, bool force = false);
-  bool active() const { return static_cast<bool>(observer_); }
 
 private:
   ProgressObserver observer_;
   double interval_;
   std::chrono::steady_clock::time_point last_;
-  unsigned calls_ = 0;
 };
 
 }  // namespace porter::planner

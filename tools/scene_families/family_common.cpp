@@ -23,27 +23,16 @@ namespace {
 
 using P = Primitive;
 
-/// Grasp frame from the finger axis x and the held surface's outward normal z.
-Pose frameXZ(const Vec3& origin, const Vec3& x, const Vec3& z) {
-  Pose p = Pose::Identity();
-  const Vec3 zn = z.normalized(), xn = (x - x.dot(zn) * zn).normalized();
-  p.linear().col(0) = xn;
-  p.linear().col(1) = zn.cross(xn);
-  p.linear().col(2) = zn;
-  p.translation() = origin;
-  return p;
-}
-
 // The three ways the shipped scenes hold an object: a mannequin's palm under it (fingers forward), a mannequin's
 // palm on a side face, a robot's gripper closing on a face (approaching against its normal, fingers up).
 Grasp palmUnder(const std::string& who, const std::string& arm, const Vec3& at) {
-  return {who, arm, frameXZ(at, Vec3::UnitX(), -Vec3::UnitZ())};
+  return {who, arm, frameFromXZ(at, Vec3::UnitX(), -Vec3::UnitZ())};
 }
 Grasp palmOnSide(const std::string& who, const std::string& arm, const Vec3& at, const Vec3& n) {
-  return {who, arm, frameXZ(at, Vec3::UnitX(), n)};
+  return {who, arm, frameFromXZ(at, Vec3::UnitX(), n)};
 }
 Grasp gripperOn(const std::string& who, const Vec3& at, const Vec3& n) {
-  return {who, "arm", frameXZ(at, Vec3::UnitZ(), n)};
+  return {who, "arm", frameFromXZ(at, Vec3::UnitZ(), n)};
 }
 
 // Stances relative to the held point, from the shipped scenes: a mannequin stands 0.42 m behind its hands
